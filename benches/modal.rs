@@ -54,6 +54,7 @@ fn run(mast: &LatticeMast, runs: usize) -> anyhow::Result<()> {
     let opts = ModalOptions { eigen, reference: None };
     let (mut totals, mut factor, mut solve, mut sturm, mut eig, mut op) =
         (vec![], vec![], vec![], vec![], vec![], vec![]);
+    let (mut orth, mut ritz) = (vec![], vec![]);
     let mut last = None;
     for _ in 0..runs {
         let t = Instant::now();
@@ -63,6 +64,8 @@ fn run(mast: &LatticeMast, runs: usize) -> anyhow::Result<()> {
         solve.push(a.timing.solve);
         sturm.push(a.timing.sturm);
         op.push(a.modes.stats.op_s);
+        orth.push(a.modes.stats.orth_s);
+        ritz.push(a.modes.stats.ritz_s);
         eig.push(a.timing.factor + a.timing.solve);
         last = Some(a);
     }
@@ -81,12 +84,15 @@ fn run(mast: &LatticeMast, runs: usize) -> anyhow::Result<()> {
     );
     println!("parse {parse_s:.3} s");
     println!(
-        "medians over {runs} runs: factor {:.3} s, Lanczos {:.3} s (block solves {:.3} s), Sturm check {:.3} s (separate); {} block solves, {} restarts",
+        "medians over {runs} runs: factor {:.3} s, Lanczos {:.3} s (block solves {:.3} s, orthogonalisation {:.3} s, Rayleigh–Ritz and restarts {:.3} s), Sturm check {:.3} s (separate); {} block solves ({} with a second Gram–Schmidt pass), {} restarts",
         median(factor),
         median(solve),
         median(op),
+        median(orth),
+        median(ritz),
         median(sturm),
         a.modes.stats.block_solves,
+        a.modes.stats.second_passes,
         a.modes.stats.restarts
     );
     let total = median(totals.clone());

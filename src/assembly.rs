@@ -226,19 +226,28 @@ pub fn sym_upper_mul(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
 }
 
 /// Product Y = A X of a symmetric matrix stored as its upper triangle with a block of
-/// columns: one pass over A per four columns (the single-vector product is memory-bound on
-/// A), with the four columns interleaved so that each row access touches one cache line.
-pub fn sym_upper_mul_block(
-    a: &SparseColMat<usize, f64>,
-    x: faer::MatRef<'_, f64>,
-    mut y: faer::MatMut<'_, f64>,
-) {
-    const W: usize = 4;
+/// columns: one pass over A per eight columns (four for narrow blocks; the product is
+/// memory-bound on A), with the columns interleaved so that each row access touches one
+/// cache line.
+pub fn sym_upper_mul_block(a: &SparseColMat<usize, f64>, x: faer::MatRef<'_, f64>, y: faer::MatMut<'_, f64>) {
     let n = a.ncols();
     assert!(
         x.nrows() == n && y.nrows() == n && x.ncols() == y.ncols(),
         "sym_upper_mul_block: shape mismatch"
     );
+    if x.ncols() <= 4 {
+        sym_upper_mul_interleaved::<4>(a, x, y);
+    } else {
+        sym_upper_mul_interleaved::<8>(a, x, y);
+    }
+}
+
+fn sym_upper_mul_interleaved<const W: usize>(
+    a: &SparseColMat<usize, f64>,
+    x: faer::MatRef<'_, f64>,
+    mut y: faer::MatMut<'_, f64>,
+) {
+    let n = a.ncols();
     let col_ptr = a.symbolic().col_ptr();
     let row_idx = a.symbolic().row_idx();
     let val = a.val();
@@ -256,20 +265,30 @@ pub fn sym_upper_mul_block(
         for j in 0..n {
             let xj = xr[j];
             let mut acc = [0.0f64; W];
-            for p in col_ptr[j]..col_ptr[j + 1] {
+            let (start, mut end) = (col_ptr[j], col_ptr[j + 1]);
+            // sorted upper storage: the diagonal, when stored, is the column's last entry
+            // (duplicates of it, if any, are caught by the branch below)
+            if end > start && row_idx[end - 1] == j {
+                let v = val[end - 1];
+                for c in 0..W {
+                    acc[c] += v * xj[c];
+                }
+                end -= 1;
+            }
+            for p in start..end {
                 let i = row_idx[p];
                 let v = val[p];
                 if i == j {
                     for c in 0..W {
                         acc[c] += v * xj[c];
                     }
-                } else {
-                    let xi = xr[i];
-                    let yi = &mut yr[i];
-                    for c in 0..W {
-                        yi[c] += v * xj[c];
-                        acc[c] += v * xi[c];
-                    }
+                    continue;
+                }
+                let xi = xr[i];
+                let yi = &mut yr[i];
+                for c in 0..W {
+                    yi[c] += v * xj[c];
+                    acc[c] += v * xi[c];
                 }
             }
             for c in 0..W {

@@ -4,11 +4,13 @@
 //! definite even for unconstrained models (rigid-body modes) and for massless DOFs, so it is
 //! factorised once by faer's sparse Cholesky. The operator Op = (K − σM)⁻¹M is self-adjoint
 //! in the M-inner product; its largest eigenvalues θ = 1/(λ − σ) are the wanted lowest λ.
-//! The Krylov basis is kept fully M-orthogonal (block classical Gram–Schmidt, twice), the
-//! projected operator is assembled from the Gram–Schmidt products, Ritz pairs come from a
-//! Rayleigh–Ritz step with explicit residuals, and the search restarts thickly from the
-//! best Ritz vectors plus their residual block; converged vectors are purified by one more
-//! pass of Op. The factorisation works on the compressed pattern of K and M with the
+//! The Krylov basis is kept fully M-orthogonal (block classical Gram–Schmidt with a second
+//! pass where the first cancelled, the DGKS criterion), the projected operator is assembled
+//! from the Gram–Schmidt products, and after every block the Ritz pairs are tested by the
+//! Lanczos residual estimate (the M-norm of the next block's component, from its Gram
+//! matrix); when the estimates pass, explicit residuals decide. A full basis restarts
+//! thickly from the best Ritz vectors plus their residual block; converged vectors are
+//! purified by one more pass of Op. The factorisation works on the compressed pattern of K and M with the
 //! better of AMD and the natural (banded) order, and its symbolic analysis is reused by
 //! the inertia count. Blocks (≥ 2 vectors) find repeated eigenvalues with their
 //! multiplicity. An LDLᵀ inertia count of K − τM (Sylvester) checks afterwards that no
@@ -40,8 +42,9 @@ pub struct EigenOptions {
     pub tol: f64,
     /// Largest model solved densely.
     pub dense_limit: usize,
-    /// Krylov subspace size (basis columns before a restart); `None` =
-    /// max(2·modes + 4·block, modes + 8·block).
+    /// Krylov subspace size (basis columns before a restart; convergence is tested after
+    /// every block, so most solves stop short of it); `None` = max(6·modes + 4·block,
+    /// modes + 8·block), held below ~1.5 GB of basis storage.
     pub subspace: Option<usize>,
     /// Check with an LDLᵀ inertia count that no eigenvalue was missed (one more
     /// factorisation).

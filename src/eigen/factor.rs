@@ -99,6 +99,7 @@ impl<'a> Factor<'a> {
     pub(super) fn new(sys: &SystemMatrices, symbolic: &'a Symbolic, shift: f64) -> Result<Self, EigenError> {
         let a = symbolic.shifted(sys, shift);
         let sym = &symbolic.inner;
+        // sequential: Par::rayon(2) was 1.7× slower on 2 cores for these factors
         let par = Par::Seq;
         let mut values = vec![0.0f64; sym.len_val()];
         let mut mem = MemBuffer::try_new(sym.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
@@ -117,6 +118,11 @@ impl<'a> Factor<'a> {
     }
 
     /// rhs ← (K − σM)⁻¹ rhs.
+    ///
+    /// Sequential: faer's parallel triangular solve was 2–3× slower on 2 cores (its tasks
+    /// are supernodes, too small to split), and so was splitting the block's columns over
+    /// two threads (they contend for the factor's memory traffic, and rayon's idle workers
+    /// spin against the main thread).
     pub(super) fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) -> Result<(), EigenError> {
         let sym = &self.symbolic.inner;
         if rhs.ncols() > self.cols {

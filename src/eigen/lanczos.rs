@@ -27,6 +27,14 @@ pub struct EigenStats {
     pub shift: f64,
     /// Time spent in the block solves with the factor, part of `solve_s` (s).
     pub op_s: f64,
+    /// Blocks that needed a second Gram–Schmidt pass against the basis.
+    pub second_passes: usize,
+    /// Time spent M-orthogonalising new blocks against the basis (products with M
+    /// included), part of `solve_s` (s).
+    pub orth_s: f64,
+    /// Time spent in Rayleigh–Ritz steps, Ritz vectors, residuals and restarts, part of
+    /// `solve_s` (s).
+    pub ritz_s: f64,
     /// Stored entries of the Cholesky factor (dense supernode blocks included).
     pub nnz_l: usize,
     /// Largest relative Ritz residual accepted at the rounding floor (see [`FLOOR_TOL`]), when
@@ -42,6 +50,14 @@ pub struct EigenStats {
 /// residual (|δλ|/λ ≲ (‖r‖/gap)², i.e. ≈ 1e-16 here) and its shape error first order (≈ 1e-8).
 pub const FLOOR_TOL: f64 = 1e-8;
 
+/// A block column keeps at least this fraction of its M-norm through one Gram–Schmidt pass,
+/// or it gets a second (Daniel, Gragg, Kaufman and Stewart 1976). A pass leaves the column
+/// orthogonal to the basis up to (δ + ε)/ratio, δ the basis's own defect, so skipped passes
+/// compound: with 1/√2 the defect at most grows by √2 per skip and stays at working
+/// precision. (A bolder 10⁻² let it compound to the point of doubling the Lanczos steps on
+/// the bench models.)
+const REORTH_RATIO: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
 struct Basis {
     v: Mat<f64>,
     mv: Mat<f64>,
@@ -50,12 +66,43 @@ struct Basis {
     len: usize,
 }
 
+impl Basis {
+    /// An empty basis with room for `cap` columns, allocated but not touched: the columns
+    /// are zeroed as the basis grows into them (most solves stop well short of `cap`).
+    fn with_capacity(n: usize, cap: usize) -> Self {
+        let empty = || {
+            let mut m = Mat::<f64>::with_capacity(n, cap);
+            m.resize_with(n, 0, |_, _| 0.0);
+            m
+        };
+        Self { v: empty(), mv: empty(), w: empty(), len: 0 }
+    }
+
+    /// Makes columns up to `cols` available.
+    fn grow(&mut self, cols: usize) {
+        if self.v.ncols() < cols {
+            let n = self.v.nrows();
+            for m in [&mut self.v, &mut self.mv, &mut self.w] {
+                m.resize_with(n, cols, |_, _| 0.0);
+            }
+        }
+    }
+}
+
 /// dst ← a·b (single-threaded faer gemm into an existing buffer).
 fn gemm(dst: MatMut<'_, f64>, a: MatRef<'_, f64>, b: MatRef<'_, f64>) {
     matmul(dst, Accum::Replace, a, b, 1.0, Par::Seq);
 }
 
 /// Lowest `nev` eigenpairs by shift-invert block Lanczos.
+///
+/// The basis grows block by block. After each new block the Ritz pairs of the basis
+/// without it are tested cheaply: with full reorthogonalisation, Op V = V H + Z Eᵀ, where Z
+/// is the part of the last block's image outside the basis (the new block before its
+/// normalisation), so the M-norm of the residual of a Ritz pair (θ, y) is
+/// ‖Z y_last‖_M = (y_lastᵀ G y_last)^½ with G = ZᵀMZ the new block's Gram matrix. Only when
+/// these estimates all meet the tolerance are the residuals computed explicitly; the
+/// explicit ones decide. A full basis restarts thickly.
 pub(super) fn solve(
     sys: &SystemMatrices,
     symbolic: &Symbolic,
@@ -79,8 +126,12 @@ pub(super) fn solve(
     let mass = symbolic.mass(sys);
 
     // Basis capacity: enough room for the wanted pairs plus a few blocks of search space.
-    let cap = opts.subspace.unwrap_or(default_subspace(nev, b)).max(nev + 2 * b).min(n);
-    let mut basis = Basis { v: Mat::zeros(n, cap), mv: Mat::zeros(n, cap), w: Mat::zeros(n, cap), len: 0 };
+    let mut cap = opts.subspace.unwrap_or(default_subspace(nev, b, n)).max(nev + 2 * b).min(n);
+    // A basis that is full when the last wanted pairs are a little short of the tolerance
+    // grows by up to four blocks instead of restarting (a restart throws away most of it).
+    let cap_limit = (cap + 4 * b).min(max_columns(n).max(cap)).min(n);
+    let mut basis = Basis::with_capacity(n, cap_limit);
+    let mut scratch = Scratch::new(n, b, cap_limit);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x5eed_dec5);
     let random = Mat::<f64>::from_fn(n, b, |_, _| rng.random::<f64>() - 0.5);
     // Start from Op·random so that the basis lies in range(Op), where M is definite.
@@ -94,23 +145,67 @@ pub(super) fn solve(
     // Projected operator H = Vᵀ M Op V = (MV)ᵀ W, filled block column by block column as the
     // images W are computed (the same products orthogonalise the next block) and mirrored:
     // Op is M-self-adjoint, so H is symmetric.
-    let mut h = Mat::<f64>::zeros(cap, cap);
+    let mut h = Mat::<f64>::zeros(cap_limit, cap_limit);
     // (MV)ᵀ·block when `block` is the Op image of the last appended columns.
     let mut pre_coef: Option<Mat<f64>> = None;
-    // Relative Ritz residuals of the wanted pairs at the previous Rayleigh–Ritz step.
+    // Relative Ritz residuals of the wanted pairs at the previous explicit check.
     let mut previous_ratios: Vec<f64> = Vec::new();
     // Ritz vectors of the wanted pairs and the restart block, their M and Op images.
     let kr_max = (nev + b).min(cap);
-    let mut u = Mat::<f64>::zeros(n, kr_max);
-    let mut mu = Mat::<f64>::zeros(n, kr_max);
-    let mut wu = Mat::<f64>::zeros(n, kr_max);
+    let mut ritz =
+        RitzWork { u: Mat::zeros(n, kr_max), mu: Mat::zeros(n, kr_max), wu: Mat::zeros(n, kr_max) };
+    // Basis length below which no explicit check is repeated after one that failed.
+    let mut next_explicit = 0;
     loop {
         // Expand: orthogonalise `block`, append it, apply Op to it.
         while basis.len < cap {
             let take = b.min(cap - basis.len);
-            let added = append_orthonormal(&mass, &mut basis, &block, pre_coef.take(), take, &mut rng);
+            let prev = basis.len;
+            let is_image = pre_coef.is_some();
+            let to = Instant::now();
+            let (added, gram) =
+                append_orthonormal(&mass, &mut basis, &block, pre_coef.take(), take, &mut scratch, &mut rng);
+            stats.orth_s += to.elapsed().as_secs_f64();
             if added == 0 {
                 break; // the whole space is spanned
+            }
+            // Cheap test of the basis before this block (see above), then the explicit one.
+            if let Some(g) = gram.filter(|_| is_image && prev >= nev + b && prev >= next_explicit) {
+                let tr = Instant::now();
+                let rr = rayleigh_ritz(&h, prev);
+                let last = prev - block.ncols();
+                let estimates_pass = (0..nev).all(|j| {
+                    let y = |i: usize| rr.vectors[(last + i, j)];
+                    let mut q = 0.0;
+                    for i in 0..g.nrows() {
+                        for k in 0..g.ncols() {
+                            q += y(i) * g[(i, k)] * y(k);
+                        }
+                    }
+                    q.max(0.0).sqrt() <= opts.tol * rr.theta[j].abs()
+                });
+                let outcome = estimates_pass.then(|| {
+                    explicit_check(
+                        &mass,
+                        &basis,
+                        &rr,
+                        prev,
+                        nev,
+                        kr_max,
+                        opts,
+                        &mut ritz,
+                        &mut previous_ratios,
+                    )
+                });
+                stats.ritz_s += tr.elapsed().as_secs_f64();
+                match outcome {
+                    Some(Check::Converged { floor }) => {
+                        stats.second_passes = scratch.second_passes;
+                        return Ok(finish(&mass, &rr, nev, shift, floor, &ritz, stats, t1));
+                    }
+                    Some(Check::NotYet { .. }) => next_explicit = prev + 2 * b,
+                    None => {}
+                }
             }
             let start = basis.len - added;
             // Op V = (K − σM)⁻¹ (M V), with M V already stored beside V
@@ -121,90 +216,64 @@ pub(super) fn solve(
             stats.block_solves += 1;
             basis.w.subcols_mut(start, added).copy_from(&z);
             let len = basis.len;
-            let hcol = basis.mv.subcols(0, len).transpose() * &z;
+            // (MV)ᵀz, computed as zᵀ(MV): the wide product streams the basis once
+            let to = Instant::now();
+            let mut hrow = Mat::<f64>::zeros(added, len);
+            matmul(hrow.as_mut(), Accum::Replace, z.transpose(), basis.mv.subcols(0, len), 1.0, Par::Seq);
+            stats.orth_s += to.elapsed().as_secs_f64();
             for c in 0..added {
                 for i in 0..len {
-                    h[(i, start + c)] = hcol[(i, c)];
-                    h[(start + c, i)] = hcol[(i, c)];
+                    h[(i, start + c)] = hrow[(c, i)];
+                    h[(start + c, i)] = hrow[(c, i)];
                 }
             }
-            pre_coef = Some(hcol);
+            pre_coef = Some(hrow);
             block = z;
         }
-        pre_coef = None;
-        // Rayleigh–Ritz on the whole basis.
+        let tr = Instant::now();
+        // Rayleigh–Ritz on the whole basis, with explicit residuals.
         let m = basis.len;
-        let hs = nalgebra::DMatrix::from_fn(m, m, |i, j| 0.5 * (h[(i, j)] + h[(j, i)]));
-        let eig = nalgebra::SymmetricEigen::new(hs);
-        let mut order: Vec<usize> = (0..m).collect();
-        order.sort_by(|&i, &j| eig.eigenvalues[j].total_cmp(&eig.eigenvalues[i]));
-        let theta: Vec<f64> = order.iter().map(|&j| eig.eigenvalues[j]).collect();
-        // Ritz vectors only for the wanted pairs and the restart block.
-        let kr = kr_max.min(m);
-        let y = Mat::<f64>::from_fn(m, kr, |i, j| eig.eigenvectors[(i, order[j])]);
-        gemm(u.subcols_mut(0, kr), basis.v.subcols(0, m), y.as_ref());
-        gemm(wu.subcols_mut(0, kr), basis.w.subcols(0, m), y.as_ref());
-        // Explicit residuals r = Op u − θu relative to |θ|·‖u‖ (Euclidean norms: the test
-        // needs no product with M; u is M-normalised, so ‖u‖ carries the scale). `wu` turns
-        // into the residuals.
-        for j in 0..kr {
-            let t = theta[j];
-            for (ri, ui) in wu.col_as_slice_mut(j).iter_mut().zip(u.col_as_slice(j)) {
-                *ri -= t * ui;
+        let rr = rayleigh_ritz(&h, m);
+        let check = explicit_check(&mass, &basis, &rr, m, nev, kr_max, opts, &mut ritz, &mut previous_ratios);
+        let converged = match check {
+            Check::Converged { floor } => {
+                stats.ritz_s += tr.elapsed().as_secs_f64();
+                stats.second_passes = scratch.second_passes;
+                return Ok(finish(&mass, &rr, nev, shift, floor, &ritz, stats, t1));
             }
-        }
-        let r = &wu;
-        let mut converged = 0;
-        let mut floor: Option<f64> = None;
-        let mut ratios = Vec::with_capacity(nev);
-        for j in 0..nev.min(m) {
-            let ratio = r.col(j).norm_l2() / (theta[j].abs() * u.col(j).norm_l2()).max(f64::MIN_POSITIVE);
-            ratios.push(ratio);
-            let stalled = ratio <= FLOOR_TOL.max(opts.tol)
-                && previous_ratios.get(j).is_some_and(|&p: &f64| ratio > 0.1 * p);
-            if ratio <= opts.tol {
-                converged += 1;
-            } else if stalled {
-                converged += 1;
-                floor = Some(floor.map_or(ratio, |f: f64| f.max(ratio)));
-            } else {
-                break;
+            Check::NotYet { converged, worst } => {
+                if basis.len == cap && cap < cap_limit && worst <= 1e3 * opts.tol {
+                    cap = (cap + 2 * b).min(cap_limit);
+                    stats.ritz_s += tr.elapsed().as_secs_f64();
+                    continue; // `block` and `pre_coef` still hold the last image
+                }
+                converged
             }
-        }
-        previous_ratios = ratios;
-        if converged >= nev {
-            stats.solve_s = t1.elapsed().as_secs_f64();
-            stats.floor_residual = floor;
-            let lambda: Vec<f64> = theta[..nev].iter().map(|t| shift + 1.0 / t).collect();
-            // Purification (Ericsson & Ruhe 1980): φ = Op u / θ = u + r/θ. One more pass of
-            // Op damps the components along the stiff modes that rounding leaves in u (they
-            // dominate ‖Kφ − λMφ‖ when K spans many decades, as on beam lattices). r is
-            // M-orthogonal to the basis up to the rounding of the solves, so a Cholesky
-            // M-orthonormalisation of the φ (G = ΦᵀMΦ = LLᵀ, Φ ← ΦL⁻ᵀ) moves them only by
-            // that rounding.
-            let phi0 = Mat::<f64>::from_fn(n, nev, |i, j| u[(i, j)] + r[(i, j)] / theta[j]);
-            let phi = m_orthonormalise(&mass, phi0.as_ref()).unwrap_or_else(|| u.subcols(0, nev).to_owned());
-            return Ok((lambda, phi, stats));
-        }
+        };
+        pre_coef = None;
         if stats.restarts >= max_restarts {
             return Err(EigenError::NoConvergence { converged, wanted: nev, restarts: stats.restarts });
         }
         stats.restarts += 1;
+        next_explicit = 0;
         // Thick restart: keep the best `keep` Ritz vectors with their M images (MV·Y) and exact
         // Op images (θu + r), and continue the Krylov space from the residual block of the
         // first unconverged ones.
+        let kr = kr_max.min(m);
         let keep = (nev + b).min(m - b);
-        gemm(mu.subcols_mut(0, keep), basis.mv.subcols(0, m), y.subcols(0, keep));
+        let y = rr.selected(keep);
+        gemm(ritz.mu.subcols_mut(0, keep), basis.mv.subcols(0, m), y);
+        let r = &ritz.wu;
         let mut next = Mat::<f64>::zeros(n, b);
         for c in 0..b {
             let j = (converged + c).min(kr - 1);
             next.col_mut(c).copy_from(r.col(j));
         }
-        basis.v.subcols_mut(0, keep).copy_from(u.subcols(0, keep));
-        basis.mv.subcols_mut(0, keep).copy_from(mu.subcols(0, keep));
+        basis.v.subcols_mut(0, keep).copy_from(ritz.u.subcols(0, keep));
+        basis.mv.subcols_mut(0, keep).copy_from(ritz.mu.subcols(0, keep));
         for j in 0..keep {
-            let t = theta[j];
-            let (ws, us, rs) = (basis.w.col_as_slice_mut(j), u.col_as_slice(j), r.col_as_slice(j));
+            let t = rr.theta[j];
+            let (ws, us, rs) = (basis.w.col_as_slice_mut(j), ritz.u.col_as_slice(j), r.col_as_slice(j));
             for ((wi, ui), ri) in ws.iter_mut().zip(us).zip(rs) {
                 *wi = t * ui + ri;
             }
@@ -212,15 +281,169 @@ pub(super) fn solve(
         basis.len = keep;
         // H of the kept Ritz vectors: diag(θ) up to rounding; the projection keeps it exact.
         let hm = Mat::<f64>::from_fn(m, m, |i, j| h[(i, j)]);
-        let yk = y.subcols(0, keep);
-        let hk = yk.transpose() * &hm * yk;
+        let hk = y.transpose() * &hm * y;
         for i in 0..keep {
             for j in 0..keep {
                 h[(i, j)] = 0.5 * (hk[(i, j)] + hk[(j, i)]);
             }
         }
+        stats.ritz_s += tr.elapsed().as_secs_f64();
         block = next;
     }
+}
+
+/// Work buffers of the orthogonalisation, allocated once per solve.
+struct Scratch {
+    /// The block being orthogonalised (n × b).
+    x: Mat<f64>,
+    /// Its M image (n × b).
+    mx: Mat<f64>,
+    /// Coefficients against the basis, transposed (b × cap).
+    coef_t: Mat<f64>,
+    /// Blocks that needed a second Gram–Schmidt pass.
+    second_passes: usize,
+}
+
+impl Scratch {
+    fn new(n: usize, b: usize, cap: usize) -> Self {
+        Self { x: Mat::zeros(n, b), mx: Mat::zeros(n, b), coef_t: Mat::zeros(b, cap), second_passes: 0 }
+    }
+}
+
+/// Ritz vectors of the wanted pairs and the restart block (`u`), their M images (`mu`, at
+/// restarts) and their Op images turned into residuals (`wu`).
+struct RitzWork {
+    u: Mat<f64>,
+    mu: Mat<f64>,
+    wu: Mat<f64>,
+}
+
+/// Eigen-decomposition of the leading m × m block of H, Ritz values in descending order.
+struct RayleighRitz {
+    /// θ, descending.
+    theta: Vec<f64>,
+    /// Eigenvectors in the same order.
+    vectors: Mat<f64>,
+}
+
+impl RayleighRitz {
+    /// The first `k` eigenvectors (m × k), in descending θ.
+    fn selected(&self, k: usize) -> MatRef<'_, f64> {
+        self.vectors.subcols(0, k)
+    }
+}
+
+/// faer's dense self-adjoint eigen solver (2.5× nalgebra's at m ≈ 140); nalgebra's when
+/// faer's reports no convergence.
+fn rayleigh_ritz(h: &Mat<f64>, m: usize) -> RayleighRitz {
+    let hs = Mat::<f64>::from_fn(m, m, |i, j| 0.5 * (h[(i, j)] + h[(j, i)]));
+    if let Ok(eig) = hs.self_adjoint_eigen(faer::Side::Lower) {
+        // ascending → descending
+        let s = eig.S().column_vector();
+        let u = eig.U();
+        let theta = (0..m).map(|j| s[m - 1 - j]).collect();
+        let vectors = Mat::<f64>::from_fn(m, m, |i, j| u[(i, m - 1 - j)]);
+        return RayleighRitz { theta, vectors };
+    }
+    let hn = nalgebra::DMatrix::from_fn(m, m, |i, j| hs[(i, j)]);
+    let eig = nalgebra::SymmetricEigen::new(hn);
+    let mut order: Vec<usize> = (0..m).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[j].total_cmp(&eig.eigenvalues[i]));
+    let theta = order.iter().map(|&j| eig.eigenvalues[j]).collect();
+    let vectors = Mat::<f64>::from_fn(m, m, |i, j| eig.eigenvectors[(i, order[j])]);
+    RayleighRitz { theta, vectors }
+}
+
+enum Check {
+    /// All wanted pairs met the tolerance (or the rounding floor, the largest such residual).
+    Converged { floor: Option<f64> },
+    /// The leading `converged` pairs did; `worst` is the largest relative residual of the
+    /// wanted pairs.
+    NotYet { converged: usize, worst: f64 },
+}
+
+/// Ritz vectors u = V y of the first m basis columns and explicit residuals
+/// r = Op u − θu (into `ritz.wu`), relative in the M-norm: ‖r‖_M / |θ| (u is
+/// M-normalised). The M-norm is the one in which Op is self-adjoint and the cheap estimates
+/// are made; a Euclidean ratio would weight the nearly massless rotations of shell models
+/// like their translations and sit an order of magnitude higher on their rounding.
+#[allow(clippy::too_many_arguments)]
+fn explicit_check(
+    mass: &SparseColMat<usize, f64>,
+    basis: &Basis,
+    rr: &RayleighRitz,
+    m: usize,
+    nev: usize,
+    kr_max: usize,
+    opts: &EigenOptions,
+    ritz: &mut RitzWork,
+    previous_ratios: &mut Vec<f64>,
+) -> Check {
+    let kr = kr_max.min(m);
+    let y = rr.selected(kr);
+    gemm(ritz.u.subcols_mut(0, kr), basis.v.subcols(0, m), y);
+    gemm(ritz.wu.subcols_mut(0, kr), basis.w.subcols(0, m), y);
+    for j in 0..kr {
+        let t = rr.theta[j];
+        for (ri, ui) in ritz.wu.col_as_slice_mut(j).iter_mut().zip(ritz.u.col_as_slice(j)) {
+            *ri -= t * ui;
+        }
+    }
+    let mut converged = 0;
+    let mut floor: Option<f64> = None;
+    let nr = nev.min(kr);
+    let mut mr = Mat::<f64>::zeros(ritz.wu.nrows(), nr);
+    sym_upper_mul_block(mass, ritz.wu.subcols(0, nr), mr.as_mut());
+    let ratios: Vec<f64> = (0..nr)
+        .map(|j| {
+            let (r, mrj) = (ritz.wu.col_as_slice(j), mr.col_as_slice(j));
+            dot(r, mrj).max(0.0).sqrt() / rr.theta[j].abs().max(f64::MIN_POSITIVE)
+        })
+        .collect();
+    for (j, &ratio) in ratios.iter().enumerate() {
+        let stalled = ratio <= FLOOR_TOL.max(opts.tol)
+            && previous_ratios.get(j).is_some_and(|&p: &f64| ratio > 0.1 * p);
+        if ratio <= opts.tol {
+            converged += 1;
+        } else if stalled {
+            converged += 1;
+            floor = Some(floor.map_or(ratio, |f: f64| f.max(ratio)));
+        } else {
+            break;
+        }
+    }
+    // NaN counts as the worst
+    let worst = ratios.iter().fold(0.0f64, |w, &r| if r.is_nan() { f64::INFINITY } else { w.max(r) });
+    *previous_ratios = ratios;
+    if converged >= nev { Check::Converged { floor } } else { Check::NotYet { converged, worst } }
+}
+
+/// Eigenvalues λ = σ + 1/θ and purified, M-orthonormal modes of a converged check.
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    mass: &SparseColMat<usize, f64>,
+    rr: &RayleighRitz,
+    nev: usize,
+    shift: f64,
+    floor: Option<f64>,
+    ritz: &RitzWork,
+    mut stats: EigenStats,
+    t1: Instant,
+) -> (Vec<f64>, Mat<f64>, EigenStats) {
+    let n = ritz.u.nrows();
+    let lambda: Vec<f64> = rr.theta[..nev].iter().map(|t| shift + 1.0 / t).collect();
+    // Purification (Ericsson & Ruhe 1980): φ = Op u / θ = u + r/θ. One more pass of
+    // Op damps the components along the stiff modes that rounding leaves in u (they
+    // dominate ‖Kφ − λMφ‖ when K spans many decades, as on beam lattices). r is
+    // M-orthogonal to the basis up to the rounding of the solves, so a Cholesky
+    // M-orthonormalisation of the φ (G = ΦᵀMΦ = LLᵀ, Φ ← ΦL⁻ᵀ) moves them only by
+    // that rounding.
+    let (u, r) = (&ritz.u, &ritz.wu);
+    let phi0 = Mat::<f64>::from_fn(n, nev, |i, j| u[(i, j)] + r[(i, j)] / rr.theta[j]);
+    let phi = m_orthonormalise(mass, phi0.as_ref()).unwrap_or_else(|| u.subcols(0, nev).to_owned());
+    stats.floor_residual = floor;
+    stats.solve_s = t1.elapsed().as_secs_f64();
+    (lambda, phi, stats)
 }
 
 /// Φ L⁻ᵀ with ΦᵀMΦ = LLᵀ; `None` when the Gram matrix is not numerically definite.
@@ -238,68 +461,143 @@ fn m_orthonormalise(mass: &SparseColMat<usize, f64>, phi: MatRef<'_, f64>) -> Op
     (0..k).all(|j| out.col_as_slice(j).iter().all(|v| v.is_finite())).then_some(out)
 }
 
-/// Default Krylov subspace size for `nev` wanted pairs in blocks of `b`.
-pub(super) fn default_subspace(nev: usize, b: usize) -> usize {
-    (2 * nev + 4 * b).max(nev + 8 * b)
+/// Default Krylov subspace size for `nev` wanted pairs in blocks of `b` on `n` DOFs.
+///
+/// Convergence is tested after every block, so a roomy basis costs nothing until it is used;
+/// 30 modes of the 20,000-DOF bench models converge with 110–140 vectors. The three
+/// n × cap arrays (V, MV, Op V) are held below about 1.5 GB.
+pub(super) fn default_subspace(nev: usize, b: usize, n: usize) -> usize {
+    let room = (6 * nev + 4 * b).max(nev + 8 * b);
+    room.min(max_columns(n).max(nev + 2 * b))
+}
+
+/// Basis columns that keep the three n × cap arrays (V, MV, Op V) below about 1.5 GB.
+fn max_columns(n: usize) -> usize {
+    (1.5e9 / (24.0 * n.max(1) as f64)) as usize
 }
 
 /// M-orthonormalises up to `take` columns of `block` against the basis and each other and
 /// appends them; columns that vanish (the Krylov space is exhausted in that direction) are
-/// replaced by random directions. Returns how many were appended.
+/// replaced by random directions. Returns how many were appended, and the Gram matrix
+/// XᵀMX of the block after its orthogonalisation against the basis (before its
+/// normalisation) when the whole block went in at the first attempt.
 ///
-/// Orthogonalisation against the basis is block classical Gram–Schmidt, twice (two
-/// matrix–matrix products per pass; the first pass's coefficients `pre_coef` = (MV)ᵀ·block
-/// when already known). The block's M image is formed once (one pass over M) and updated
-/// alongside; within the block, Cholesky QR twice, or modified Gram–Schmidt (twice) when
-/// the block is nearly dependent.
+/// Orthogonalisation against the basis is block classical Gram–Schmidt (two matrix–matrix
+/// products per pass; the first pass's coefficients `pre_coef_t` = blockᵀ(MV) when already
+/// known), with a second pass when the first cancelled most of a column
+/// ([`REORTH_RATIO`], the criterion of Daniel, Gragg, Kaufman and Stewart 1976). The block's M image is formed once (one pass over M) and
+/// updated alongside; within the block, Cholesky QR twice, or modified Gram–Schmidt
+/// (twice) when the block is nearly dependent.
 fn append_orthonormal(
     mass: &SparseColMat<usize, f64>,
     basis: &mut Basis,
     block: &Mat<f64>,
-    mut pre_coef: Option<Mat<f64>>,
+    mut pre_coef_t: Option<Mat<f64>>,
     take: usize,
+    scratch: &mut Scratch,
     rng: &mut rand_chacha::ChaCha8Rng,
-) -> usize {
-    let n = block.nrows();
-    let mut x = block.subcols(0, take.min(block.ncols())).to_owned();
+) -> (usize, Option<Mat<f64>>) {
+    basis.grow(basis.len + take);
     let mut appended = 0;
+    let mut gram = None;
     for attempt in 0..4 {
         if appended >= take {
             break;
         }
-        if attempt > 0 {
+        let w = if attempt == 0 { take.min(block.ncols()) } else { take - appended };
+        let Scratch { x, mx, coef_t, second_passes } = scratch;
+        let (mut x, mut mx) = (x.subcols_mut(0, w), mx.subcols_mut(0, w));
+        if attempt == 0 {
+            x.copy_from(block.subcols(0, w));
+        } else {
             // replace what was dependent by random directions
-            x = Mat::from_fn(n, take - appended, |_, _| rng.random::<f64>() - 0.5);
-            pre_coef = None;
+            for c in 0..w {
+                for v in x.as_mut().col_mut(c).iter_mut() {
+                    *v = rng.random::<f64>() - 0.5;
+                }
+            }
+            pre_coef_t = None;
         }
-        let norm0: Vec<f64> = (0..x.ncols()).map(|c| x.col(c).norm_l2()).collect();
+        let norm0: Vec<f64> = (0..w).map(|c| norm(x.as_ref().col(c))).collect();
         let len = basis.len;
         if len > 0 {
-            for pass in 0..2 {
-                let coef = match pre_coef.take() {
-                    Some(c) if pass == 0 => c.subcols(0, x.ncols()).to_owned(),
-                    _ => basis.mv.subcols(0, len).transpose() * &x,
-                };
-                matmul(x.as_mut(), Accum::Add, basis.v.subcols(0, len), coef.as_ref(), -1.0, Par::Seq);
+            let mut ct = coef_t.submatrix_mut(0, 0, w, len);
+            match pre_coef_t.take() {
+                Some(c) => ct.copy_from(c.submatrix(0, 0, w, len)),
+                None => matmul(
+                    ct.as_mut(),
+                    Accum::Replace,
+                    x.as_ref().transpose(),
+                    basis.mv.subcols(0, len),
+                    1.0,
+                    Par::Seq,
+                ),
             }
+            matmul(x.as_mut(), Accum::Add, basis.v.subcols(0, len), ct.as_ref().transpose(), -1.0, Par::Seq);
+            sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());
+            // One pass leaves x' = x − V C orthogonal to the basis up to about ε‖x‖_M/‖x'‖_M
+            // (‖x‖²_M = ‖C‖² + ‖x'‖²_M); a second pass is needed only where the pass
+            // cancelled most of x.
+            let cancelled = (0..w).any(|c| {
+                let xc = x.as_ref().col(c).try_as_col_major().map(faer::col::generic::Col::as_slice);
+                let mc = mx.as_ref().col(c).try_as_col_major().map(faer::col::generic::Col::as_slice);
+                let kept = match (xc, mc) {
+                    (Some(xc), Some(mc)) => dot(xc, mc).max(0.0),
+                    _ => 0.0,
+                };
+                let removed: f64 = ct.as_ref().row(c).iter().map(|v| v * v).sum();
+                // written to count NaN as cancelled
+                kept.partial_cmp(&(REORTH_RATIO * REORTH_RATIO * (kept + removed)))
+                    != Some(std::cmp::Ordering::Greater)
+            });
+            if cancelled {
+                *second_passes += 1;
+                matmul(
+                    ct.as_mut(),
+                    Accum::Replace,
+                    x.as_ref().transpose(),
+                    basis.mv.subcols(0, len),
+                    1.0,
+                    Par::Seq,
+                );
+                matmul(
+                    x.as_mut(),
+                    Accum::Add,
+                    basis.v.subcols(0, len),
+                    ct.as_ref().transpose(),
+                    -1.0,
+                    Par::Seq,
+                );
+                matmul(
+                    mx.as_mut(),
+                    Accum::Add,
+                    basis.mv.subcols(0, len),
+                    ct.as_ref().transpose(),
+                    -1.0,
+                    Par::Seq,
+                );
+            }
+        } else {
+            sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());
         }
-        let mut mx = Mat::<f64>::zeros(n, x.ncols());
-        sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());
         let start = basis.len;
-        if let Some((q, mq)) = chol_qr2(x.as_ref(), mx.as_ref(), &norm0) {
-            let k = q.ncols();
-            basis.v.subcols_mut(start, k).copy_from(&q);
-            basis.mv.subcols_mut(start, k).copy_from(&mq);
-            basis.len += k;
-            appended += k;
+        if let Some(g) = chol_qr2(x.as_ref(), mx.as_ref(), &norm0, basis, start) {
+            basis.len += w;
+            appended += w;
+            if attempt == 0 && w == block.ncols() {
+                gram = Some(g);
+            }
             continue;
         }
-        for c in 0..x.ncols() {
+        for c in 0..w {
             if appended >= take || norm0[c] == 0.0 {
                 continue;
             }
             let j = basis.len;
-            let (col, mcol) = (x.col_as_slice_mut(c), mx.col_as_slice_mut(c));
+            let (col, mcol) =
+                (x.as_mut().col_mut(c).try_as_col_major_mut(), mx.as_mut().col_mut(c).try_as_col_major_mut());
+            let (Some(col), Some(mcol)) = (col, mcol) else { continue };
+            let (col, mcol) = (col.as_slice_mut(), mcol.as_slice_mut());
             // against the columns appended in this call (already M-orthonormal), twice
             for _ in 0..2 {
                 for p in start..j {
@@ -331,22 +629,35 @@ fn append_orthonormal(
             appended += 1;
         }
     }
-    appended
+    (appended, gram)
 }
 
 /// M-orthonormal basis of a well-conditioned block by Cholesky QR, twice (CholQR2):
-/// G = XᵀMX = LLᵀ, X ← XL⁻ᵀ (and MX alongside). `None` when a column lost more than
-/// 1 − 10⁻⁶ of its norm to the basis or the block is too ill-conditioned for its Gram
-/// matrix (pivot ratio below 10⁻⁶); the caller then falls back to modified Gram–Schmidt.
-fn chol_qr2(x: MatRef<'_, f64>, mx: MatRef<'_, f64>, norm0: &[f64]) -> Option<(Mat<f64>, Mat<f64>)> {
+/// G = XᵀMX = LLᵀ, X ← XL⁻ᵀ (and MX alongside), written into the basis columns from
+/// `start` (the basis length is left to the caller). Returns the first Gram matrix G.
+/// `None` when a column lost more than 1 − 10⁻⁶ of its norm to the basis or the block is
+/// too ill-conditioned for its Gram matrix (pivot ratio below 10⁻⁶); the caller then falls
+/// back to modified Gram–Schmidt on the unchanged X, MX.
+fn chol_qr2(
+    x: MatRef<'_, f64>,
+    mx: MatRef<'_, f64>,
+    norm0: &[f64],
+    basis: &mut Basis,
+    start: usize,
+) -> Option<Mat<f64>> {
     let k = x.ncols();
     // written to fail on NaN as well
-    if !(0..k).all(|c| x.col(c).norm_l2() > 1e-6 * norm0[c]) {
+    if !(0..k).all(|c| norm(x.col(c)) > 1e-6 * norm0[c]) {
         return None;
     }
-    let (mut q, mut mq) = (x.to_owned(), mx.to_owned());
+    let first = x.transpose() * mx;
+    let mut gram = None;
     for pass in 0..2 {
-        let g = q.transpose() * &mq;
+        let g = if pass == 0 {
+            first.clone()
+        } else {
+            basis.v.subcols(start, k).transpose() * basis.mv.subcols(start, k)
+        };
         let gs = nalgebra::DMatrix::from_fn(k, k, |i, j| 0.5 * (g[(i, j)] + g[(j, i)]));
         let l = nalgebra::Cholesky::new(gs)?.l();
         let d = l.diagonal();
@@ -355,14 +666,24 @@ fn chol_qr2(x: MatRef<'_, f64>, mx: MatRef<'_, f64>, norm0: &[f64]) -> Option<(M
         }
         let linv = l.solve_lower_triangular(&nalgebra::DMatrix::identity(k, k))?;
         let linv_t = Mat::<f64>::from_fn(k, k, |i, j| linv[(j, i)]);
-        let mut q2 = Mat::<f64>::zeros(q.nrows(), k);
-        let mut mq2 = Mat::<f64>::zeros(q.nrows(), k);
-        gemm(q2.as_mut(), q.as_ref(), linv_t.as_ref());
-        gemm(mq2.as_mut(), mq.as_ref(), linv_t.as_ref());
-        (q, mq) = (q2, mq2);
+        if pass == 0 {
+            gemm(basis.v.subcols_mut(start, k), x, linv_t.as_ref());
+            gemm(basis.mv.subcols_mut(start, k), mx, linv_t.as_ref());
+        } else {
+            let (q, mq) = (basis.v.subcols(start, k).to_owned(), basis.mv.subcols(start, k).to_owned());
+            gemm(basis.v.subcols_mut(start, k), q.as_ref(), linv_t.as_ref());
+            gemm(basis.mv.subcols_mut(start, k), mq.as_ref(), linv_t.as_ref());
+        }
+        gram.get_or_insert(first.clone());
     }
-    let finite = (0..k).all(|j| q.col_as_slice(j).iter().chain(mq.col_as_slice(j)).all(|v| v.is_finite()));
-    finite.then_some((q, mq))
+    let finite = (start..start + k)
+        .all(|j| basis.v.col_as_slice(j).iter().chain(basis.mv.col_as_slice(j)).all(|v| v.is_finite()));
+    finite.then_some(first)
+}
+
+/// Euclidean norm without faer's overflow-safe scaling (the vectors here are of order one).
+fn norm(c: faer::ColRef<'_, f64>) -> f64 {
+    c.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
