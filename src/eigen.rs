@@ -21,6 +21,7 @@ mod factor;
 mod lanczos;
 mod sturm;
 
+pub use factor::{PatternKey, Symbolic, pattern_key};
 pub use lanczos::EigenStats;
 
 use crate::assembly::{SystemMatrices, sym_upper_diagonal, sym_upper_mul_block};
@@ -118,6 +119,23 @@ impl ModeSet {
 
 /// Solves for the lowest `opts.modes` eigenpairs of (K, M).
 pub fn solve(sys: &SystemMatrices, opts: &EigenOptions) -> Result<ModeSet, EigenError> {
+    solve_with(sys, opts, None)
+}
+
+/// Whether [`solve`] takes the sparse path for `sys` (and so needs a [`Symbolic`]); small
+/// models are solved densely.
+pub fn needs_symbolic(sys: &SystemMatrices, opts: &EigenOptions) -> bool {
+    opts.modes > 0 && sys.n() > opts.dense_limit
+}
+
+/// [`solve`] with a symbolic analysis made earlier ([`Symbolic::new`] on matrices with the same
+/// pattern, e.g. before a density edit); `None` analyses here. [`Symbolic::serves`] is checked:
+/// an analysis of another pattern is refused, never used. Ignored on the dense path.
+pub fn solve_with(
+    sys: &SystemMatrices,
+    opts: &EigenOptions,
+    symbolic: Option<&Symbolic>,
+) -> Result<ModeSet, EigenError> {
     if opts.modes == 0 {
         return Err(EigenError::NoModes);
     }
@@ -149,9 +167,23 @@ pub fn solve(sys: &SystemMatrices, opts: &EigenOptions) -> Result<ModeSet, Eigen
         dense::solve(sys, shift, wanted)?
     } else {
         let t_symbolic = std::time::Instant::now();
-        let symbolic = factor::Symbolic::new(sys)?;
+        let own;
+        let symbolic = match symbolic {
+            Some(s) => {
+                if !s.serves(sys) {
+                    return Err(EigenError::Faer(
+                        "the symbolic analysis given is of another sparsity pattern".into(),
+                    ));
+                }
+                s
+            }
+            None => {
+                own = factor::Symbolic::new(sys)?;
+                &own
+            }
+        };
         let symbolic_s = t_symbolic.elapsed().as_secs_f64();
-        let (lambda, phi, mut stats) = lanczos::solve(sys, &symbolic, shift, wanted, opts)?;
+        let (lambda, phi, mut stats) = lanczos::solve(sys, symbolic, shift, wanted, opts)?;
         stats.factor_s += symbolic_s;
         if let Some(r) = stats.floor_residual {
             notes.push(format!(
@@ -167,7 +199,7 @@ pub fn solve(sys: &SystemMatrices, opts: &EigenOptions) -> Result<ModeSet, Eigen
         let tau = top + 1e-6 * top.abs().max(rigid_limit) + 1e-9;
         if !opts.sturm_check {
             notes.push("the Sturm check of missed modes was switched off".into());
-        } else if let Some(count) = sturm::count_below(sys, &symbolic, tau)? {
+        } else if let Some(count) = sturm::count_below(sys, symbolic, tau)? {
             if count > lambda.len() {
                 return Err(EigenError::MissedModes {
                     found: lambda.len(),

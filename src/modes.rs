@@ -67,13 +67,26 @@ impl ModalAnalysis {
         model: &Model,
         elems: &[ElementMatrices],
         opts: &ModalOptions,
+        timing: Timing,
+    ) -> Result<Self, AnalysisError> {
+        Self::from_elements_with(model, elems, opts, timing, |system| eigen::solve(system, &opts.eigen))
+    }
+
+    /// [`Self::from_elements`] with the eigen solve supplied by the caller (the project
+    /// pipeline passes one that reuses its kept symbolic factorisation,
+    /// [`eigen::solve_with`]).
+    pub fn from_elements_with(
+        model: &Model,
+        elems: &[ElementMatrices],
+        opts: &ModalOptions,
         mut timing: Timing,
+        solve: impl FnOnce(&SystemMatrices) -> Result<ModeSet, EigenError>,
     ) -> Result<Self, AnalysisError> {
         let t0 = Instant::now();
         let (topology, mut warnings) = Topology::new(model, elems)?;
         let system = topology.assemble_values(elems)?;
         timing.assemble = t0.elapsed().as_secs_f64();
-        let modes = eigen::solve(&system, &opts.eigen)?;
+        let modes = solve(&system)?;
         timing.factor = modes.stats.factor_s;
         timing.solve = modes.stats.solve_s;
         timing.sturm = modes.stats.sturm_s;

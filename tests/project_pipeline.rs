@@ -328,3 +328,105 @@ fn model_validation_errors() {
         )
     );
 }
+
+/// A small generated lattice mast project (594 free DOFs: above the dense-solver limit, so the
+/// eigen solve takes the sparse path with its symbolic analysis).
+fn lattice_project() -> (tempfile::TempDir, PathBuf) {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mast = deckspec::generate::lattice::LatticeMast::with_grid_dofs(3, 1.0, 600);
+    std::fs::write(tmp.path().join("mast.inp"), mast.to_inp()).expect("write model");
+    let top = 1 + mast.nx / 2 + mast.nx * (mast.ny / 2 + mast.ny * mast.levels);
+    std::fs::write(
+        tmp.path().join("project.toml"),
+        format!(
+            r#"[model]
+file = "mast.inp"
+modes = 6
+base = "DECK"
+
+[damping]
+constant = 0.02
+
+[options]
+coverage = "zero"
+
+[[case]]
+name = "beam sea"
+sea = {{ spectrum = "jonswap", hs = 5.0, tp = 9.0 }}
+vessel = {{ length_m = 120.0, beam_m = 20.0, draught_m = 7.5, block_coefficient = 0.7, gm_m = 1.5 }}
+crane_position = [20.0, -6.0, 12.0]
+heading_deg = 90
+duration_h = 3
+
+[[output]]
+name = "top"
+node = {top}
+quantity = "displacement"
+"#
+        ),
+    )
+    .expect("write project");
+    let dir = tmp.path().to_path_buf();
+    (tmp, dir)
+}
+
+fn edit_model(dir: &Path, from: &str, to: &str) {
+    let p = dir.join("mast.inp");
+    let text = std::fs::read_to_string(&p).expect("read model");
+    assert!(text.contains(from), "{from:?} not in mast.inp");
+    std::fs::write(p, text.replacen(from, to, 1)).expect("write model");
+}
+
+/// A density edit re-assembles and refactorises numerically but reuses the symbolic
+/// analysis (same sparsity pattern, same kept entries); a topology edit (other supports,
+/// another DOF map) analyses again. The reused analysis gives exactly what a fresh one gives.
+#[test]
+fn density_edit_reuses_the_symbolic_factorisation_topology_edit_does_not() {
+    let (_tmp, dir) = lattice_project();
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r0 = p.run(&load(&dir).unwrap(), None).unwrap();
+    assert!(r0.model.free_dofs > 240, "sparse path: {} DOFs", r0.model.free_dofs);
+    let c = p.counters;
+    assert_eq!((c.parse, c.assembly, c.symbolic, c.numeric_factor, c.modes_solved), (1, 1, 1, 1, 1));
+
+    // Density: parse, assembly, numeric factor and solve again; symbolic analysis not.
+    edit_model(&dir, "*DENSITY\n7850.", "*DENSITY\n8100.");
+    let r1 = p.run(&load(&dir).unwrap(), None).unwrap();
+    let c = p.counters;
+    assert_eq!((c.parse, c.assembly, c.symbolic, c.numeric_factor, c.modes_solved), (2, 2, 1, 2, 2));
+    // Heavier steel, same stiffness: every frequency goes down (the top mass does not change,
+    // so not by the full √(7850/8100)).
+    for (a, b) in r1.cases[0].modes.iter().zip(&r0.cases[0].modes) {
+        assert!(a.f_hz < b.f_hz && a.f_hz > b.f_hz * (7850.0f64 / 8100.0).sqrt() * (1.0 - 1e-9));
+    }
+    // A fresh pipeline (its own symbolic analysis) gives the same modes to rounding: the
+    // reused analysis keeps a few entries that are now rounding residues of the assembly
+    // (explicit zeros or below an ulp), so its elimination order may differ. Frequencies
+    // to 1e-10 relative (eigenvalue errors are second order in the 1e-10 residuals).
+    let mut fresh = Pipeline::new();
+    fresh.disk_cache = false;
+    let rf = fresh.run(&load(&dir).unwrap(), None).unwrap();
+    assert_eq!(fresh.counters.symbolic, 1);
+    for (a, b) in rf.cases[0].modes.iter().zip(&r1.cases[0].modes) {
+        assert!((a.f_hz - b.f_hz).abs() <= 1e-10 * b.f_hz, "{} vs {}", a.f_hz, b.f_hz);
+    }
+
+    // The lumped top mass: values only, again no analysis.
+    edit_model(&dir, "*MASS, ELSET=TOPMASS\n500", "*MASS, ELSET=TOPMASS\n800");
+    p.run(&load(&dir).unwrap(), None).unwrap();
+    assert_eq!((p.counters.symbolic, p.counters.numeric_factor), (1, 3));
+
+    // Topology: pinned instead of encastré supports free the base rotations, so the DOF map
+    // and the pattern change and the analysis reruns.
+    edit_model(&dir, "DECK, ENCASTRE", "DECK, PINNED");
+    let r3 = p.run(&load(&dir).unwrap(), None).unwrap();
+    let c = p.counters;
+    assert_eq!((c.assembly, c.symbolic, c.numeric_factor, c.modes_solved), (4, 2, 4, 4));
+    assert!(r3.model.free_dofs > r1.model.free_dofs);
+    // A damping edit touches none of it.
+    edit(&dir, "constant = 0.02", "constant = 0.03");
+    p.run(&load(&dir).unwrap(), None).unwrap();
+    assert_eq!(p.counters.assembly, 4);
+    assert_eq!((p.counters.symbolic, p.counters.numeric_factor), (2, 4));
+}

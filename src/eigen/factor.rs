@@ -10,6 +10,16 @@
 //! the model's own DOF numbering: generated and level-wise numbered masts are banded, and a
 //! band profile then beats AMD's wide separators. The symbolic counts are cheap next to a
 //! numeric factorisation.
+//!
+//! A [`Symbolic`] depends only on the compressed pattern, not on the values: it serves any
+//! matrices with the same shared pattern ([`pattern_key`], a hash of the DOF numbering's
+//! pattern) whose entries outside the analysed (kept) ones are zero to rounding
+//! ([`Symbolic::serves`]). So a long-lived caller (the project pipeline) keeps the analysis
+//! across value-only changes (a density or modulus edit) and hands it back to
+//! [`super::solve_with`]. "Zero to rounding" matters: exact cancellations in the assembly
+//! leave residues of a few ulps (≈ 1e-16 of the diagonals on a lattice mast) that come and
+//! go with the values, so the exact-zero test of the compression is not stable under a
+//! density edit, while the analysis is.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::cholesky::{
@@ -22,35 +32,78 @@ use super::EigenError;
 use crate::assembly::SystemMatrices;
 
 /// The symbolic analysis of the compressed shared pattern of K and M (upper triangles).
-pub(super) struct Symbolic {
+pub struct Symbolic {
     pub(super) inner: SymbolicCholesky<usize>,
     /// Compressed pattern: the kept entries of the shared pattern.
     pattern: SymbolicSparseColMat<usize>,
     /// Position in the shared pattern of each kept entry.
     keep: Vec<usize>,
+    /// [`pattern_key`] of the matrices analysed.
+    key: PatternKey,
+}
+
+/// Content hash (blake3) of the shared upper pattern of K and M (order, column pointers, row
+/// indices): what the DOF map and the element connectivity fix, whatever the values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct PatternKey(pub [u8; 32]);
+
+/// The compression of the shared pattern: kept entries (the diagonal and every entry nonzero
+/// in K or M) column by column, and their positions in the shared pattern.
+fn compress(sys: &SystemMatrices) -> (Vec<usize>, Vec<usize>, Vec<usize>) {
+    let n = sys.n();
+    let col_ptr = sys.k.symbolic().col_ptr();
+    let row_idx = sys.k.symbolic().row_idx();
+    let (kv, mv) = (sys.k.val(), sys.m.val());
+    let mut new_ptr = Vec::with_capacity(n + 1);
+    let mut new_rows = Vec::new();
+    let mut keep = Vec::new();
+    new_ptr.push(0);
+    for j in 0..n {
+        for p in col_ptr[j]..col_ptr[j + 1] {
+            if row_idx[p] == j || kv[p] != 0.0 || mv[p] != 0.0 {
+                new_rows.push(row_idx[p]);
+                keep.push(p);
+            }
+        }
+        new_ptr.push(new_rows.len());
+    }
+    (new_ptr, new_rows, keep)
+}
+
+/// The [`PatternKey`] of `sys` (a hash of the pattern's index arrays: far cheaper than the
+/// analysis it stands for).
+pub fn pattern_key(sys: &SystemMatrices) -> PatternKey {
+    let mut h = blake3::Hasher::new();
+    let mut put = |v: &[usize]| {
+        h.update(&(v.len() as u64).to_le_bytes());
+        for x in v {
+            h.update(&(*x as u64).to_le_bytes());
+        }
+    };
+    put(&[sys.n(), sys.m.nrows(), sys.m.symbolic().row_idx().len()]);
+    put(sys.k.symbolic().col_ptr());
+    put(sys.k.symbolic().row_idx());
+    PatternKey(*h.finalize().as_bytes())
+}
+
+/// The diagonal of an upper-triangular pattern's values (the last entry of each column when
+/// it is the diagonal; 0 when absent).
+fn diagonal(col_ptr: &[usize], row_idx: &[usize], val: &[f64]) -> Vec<f64> {
+    (0..col_ptr.len() - 1)
+        .map(|j| {
+            let end = col_ptr[j + 1];
+            if end > col_ptr[j] && row_idx[end - 1] == j { val[end - 1] } else { 0.0 }
+        })
+        .collect()
 }
 
 impl Symbolic {
     /// Analyses the nonzero pattern of K and M, keeping the ordering with the smaller factor.
-    pub(super) fn new(sys: &SystemMatrices) -> Result<Self, EigenError> {
+    pub fn new(sys: &SystemMatrices) -> Result<Self, EigenError> {
         let faer_err = |e: faer::sparse::FaerError| EigenError::Faer(format!("{e:?}"));
         let n = sys.n();
-        let col_ptr = sys.k.symbolic().col_ptr();
-        let row_idx = sys.k.symbolic().row_idx();
-        let (kv, mv) = (sys.k.val(), sys.m.val());
-        let mut new_ptr = Vec::with_capacity(n + 1);
-        let mut new_rows = Vec::new();
-        let mut keep = Vec::new();
-        new_ptr.push(0);
-        for j in 0..n {
-            for p in col_ptr[j]..col_ptr[j + 1] {
-                if row_idx[p] == j || kv[p] != 0.0 || mv[p] != 0.0 {
-                    new_rows.push(row_idx[p]);
-                    keep.push(p);
-                }
-            }
-            new_ptr.push(new_rows.len());
-        }
+        let (new_ptr, new_rows, keep) = compress(sys);
+        let key = pattern_key(sys);
         let pattern = SymbolicSparseColMat::new_checked(n, n, new_ptr, None, new_rows);
         let analyse = |ordering| {
             factorize_symbolic_cholesky(
@@ -64,7 +117,51 @@ impl Symbolic {
         let amd = analyse(SymmetricOrdering::Amd)?;
         let natural = analyse(SymmetricOrdering::Identity)?;
         let inner = if natural.len_val() < amd.len_val() { natural } else { amd };
-        Ok(Self { inner, pattern, keep })
+        Ok(Self { inner, pattern, keep, key })
+    }
+
+    /// The [`pattern_key`] of the matrices this analysis was made from.
+    pub fn key(&self) -> PatternKey {
+        self.key
+    }
+
+    /// Whether this analysis serves `sys`: the same shared pattern (key), and every entry the
+    /// analysis dropped is, in `sys`, zero in K and in M to rounding: |a_ij| ≤ ε·√|a_ii a_jj|,
+    /// below one ulp of the diagonals' geometric mean (exactly zero where a diagonal is zero,
+    /// e.g. a massless DOF). Dropping such an entry perturbs the diagonally scaled matrix by
+    /// less than the rounding of its unit diagonal, i.e. within the factorisation's own
+    /// backward error. The kept entries that are now zero become explicit zeros. One pass
+    /// over the values.
+    pub fn serves(&self, sys: &SystemMatrices) -> bool {
+        if sys.n() != self.n() || pattern_key(sys) != self.key {
+            return false;
+        }
+        let col_ptr = sys.k.symbolic().col_ptr();
+        let row_idx = sys.k.symbolic().row_idx();
+        let (kv, mv) = (sys.k.val(), sys.m.val());
+        let (kd, md) = (diagonal(col_ptr, row_idx, kv), diagonal(col_ptr, row_idx, mv));
+        let negligible = |v: f64, d: &[f64], i: usize, j: usize| {
+            v == 0.0 || v.abs() <= f64::EPSILON * (d[i] * d[j]).abs().sqrt()
+        };
+        let mut kept = self.keep.iter().copied().peekable();
+        for j in 0..sys.n() {
+            for p in col_ptr[j]..col_ptr[j + 1] {
+                if kept.peek() == Some(&p) {
+                    kept.next();
+                    continue;
+                }
+                let i = row_idx[p];
+                if !(negligible(kv[p], &kd, i, j) && negligible(mv[p], &md, i, j)) {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    /// Order of the analysed matrices (free DOFs).
+    pub fn n(&self) -> usize {
+        self.pattern.nrows()
     }
 
     /// Stored entries of the factor (dense supernode blocks included).
@@ -163,6 +260,63 @@ mod tests {
         SystemMatrices {
             k: SparseColMat::try_new_from_triplets(n, n, &kt).unwrap(),
             m: SparseColMat::try_new_from_triplets(n, n, &mt).unwrap(),
+        }
+    }
+
+    #[test]
+    fn a_symbolic_analysis_serves_other_values_on_its_pattern() {
+        let sys = chain(12);
+        let key = pattern_key(&sys);
+        let symbolic = Symbolic::new(&sys).unwrap();
+        assert_eq!(symbolic.key(), key);
+        assert!(symbolic.serves(&sys));
+        // Scaled values (a density or modulus edit): same pattern, served.
+        let mut scaled = sys.clone();
+        scaled.k.val_mut().iter_mut().for_each(|v| *v *= 3.0);
+        scaled.m.val_mut().iter_mut().for_each(|v| *v *= 0.5);
+        assert_eq!(pattern_key(&scaled), key);
+        assert!(symbolic.serves(&scaled));
+        // Entry (0, 2) is an explicit zero of the shared pattern, dropped by the analysis
+        // (column 2 holds rows 0, 1, 2).
+        let p02 = sys.k.symbolic().col_ptr()[2];
+        assert_eq!(sys.k.symbolic().row_idx()[p02], 0);
+        // A rounding residue there (below an ulp of √(k_00 k_22) = 2) is still served ...
+        let mut residue = sys.clone();
+        residue.m.val_mut()[p02] = 0.0;
+        residue.k.val_mut()[p02] = 1e-16;
+        assert!(symbolic.serves(&residue));
+        // ... a real coupling is not (the analysis would drop it).
+        let mut coupled = sys.clone();
+        coupled.k.val_mut()[p02] = -1e-6;
+        assert_eq!(pattern_key(&coupled), key);
+        assert!(!symbolic.serves(&coupled));
+        // A kept entry that becomes zero is an explicit zero: served (the factor stays exact).
+        let mut thinned = sys.clone();
+        let p45 = sys.k.symbolic().col_ptr()[5];
+        assert_eq!(sys.k.symbolic().row_idx()[p45], 4);
+        thinned.k.val_mut()[p45] = 0.0;
+        assert!(symbolic.serves(&thinned));
+        // Another order: another key, refused by the solver.
+        let other = chain(13);
+        assert_ne!(pattern_key(&other), key);
+        assert!(!symbolic.serves(&other));
+        let opts = super::super::EigenOptions { modes: 2, dense_limit: 0, ..Default::default() };
+        assert!(matches!(
+            super::super::solve_with(&other, &opts, Some(&symbolic)),
+            Err(EigenError::Faer(m)) if m.contains("another sparsity pattern")
+        ));
+        // With the right one, the same modes as an own analysis, to the last bit (same
+        // pattern, same ordering, same operations).
+        let a = super::super::solve_with(&sys, &opts, Some(&symbolic)).unwrap();
+        let b = super::super::solve(&sys, &opts).unwrap();
+        assert_eq!(a.lambda, b.lambda);
+        // On the thinned chain (its own analysis would drop the zero) the eigenvalues agree to
+        // rounding: relative 1e-12 (λ ≈ 1e-2, solver tolerance 1e-10 on residuals, errors
+        // second order).
+        let c = super::super::solve_with(&thinned, &opts, Some(&symbolic)).unwrap();
+        let d = super::super::solve(&thinned, &opts).unwrap();
+        for (x, y) in c.lambda.iter().zip(&d.lambda) {
+            assert!((x - y).abs() <= 1e-12 * y.abs(), "{x} vs {y}");
         }
     }
 

@@ -66,6 +66,13 @@ pub struct StageCounters {
     pub modes_solved: usize,
     /// Modes taken from the on-disk cache.
     pub modes_loaded: usize,
+    /// Assemblies of K and M (for a solve, or around cached modes).
+    pub assembly: usize,
+    /// Symbolic Cholesky analyses (ordering and symbolic factor of the compressed pattern);
+    /// an eigen solve on the same pattern as the last one (a density edit) reuses it.
+    pub symbolic: usize,
+    /// Numeric factorisations of K − σM (one per sparse eigen solve; dense solves have none).
+    pub numeric_factor: usize,
     /// Output-coefficient (modal basis) builds.
     pub basis: usize,
     pub excitation: usize,
@@ -328,20 +335,64 @@ pub fn modes_stage(project: &Project, model: &Model) -> Result<ModalAnalysis, Pr
         .map_err(|e| ProjectError::Analysis(e.to_string()))
 }
 
+/// Element matrices of every element of `model` (in parallel).
+fn all_element_matrices(model: &Model) -> Result<Vec<crate::element::ElementMatrices>, ProjectError> {
+    use rayon::prelude::*;
+    (0..model.elements.len())
+        .into_par_iter()
+        .map(|e| crate::element::element_matrices(model, e))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| ProjectError::Input(e.to_string()))
+}
+
+/// [`modes_stage`] reusing `symbolic` (the pipeline's kept symbolic factorisation) when it
+/// serves the assembled matrices (same pattern, `eigen::Symbolic::serves`), else analysing
+/// afresh and keeping that; the counters say what ran. The same modes as [`modes_stage`] to
+/// rounding (a reused analysis may order the elimination differently).
+fn modes_stage_reusing(
+    project: &Project,
+    model: &Model,
+    symbolic: &mut Option<crate::eigen::Symbolic>,
+    counters: &mut StageCounters,
+) -> Result<ModalAnalysis, ProjectError> {
+    use crate::eigen;
+    let model = with_mass(project, model);
+    let opts = modal_options(project, &model);
+    let t0 = Instant::now();
+    let elems = all_element_matrices(&model)?;
+    let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
+    let solve = |system: &crate::assembly::SystemMatrices| {
+        counters.assembly += 1;
+        if !eigen::needs_symbolic(system, &opts.eigen) {
+            return eigen::solve(system, &opts.eigen);
+        }
+        if symbolic.as_ref().is_none_or(|s| !s.serves(system)) {
+            *symbolic = None;
+            *symbolic = Some(eigen::Symbolic::new(system)?);
+            counters.symbolic += 1;
+        }
+        counters.numeric_factor += 1;
+        eigen::solve_with(system, &opts.eigen, symbolic.as_ref())
+    };
+    let mut analysis = ModalAnalysis::from_elements_with(&model, &elems, &opts, timing, solve)
+        .map_err(|e| ProjectError::Analysis(e.to_string()))?;
+    // The warnings in the order of `crate::modes::analyse`.
+    let mut warnings = model.warnings.clone();
+    warnings.extend((0..model.elements.len()).flat_map(|e| crate::element::element_warnings(&model, e)));
+    warnings.append(&mut analysis.warnings);
+    analysis.warnings = warnings;
+    Ok(analysis)
+}
+
 /// Modes stage (from cached eigenpairs): assembly and participation around given modes.
 pub fn analysis_from_modes(
     project: &Project,
     model: &Model,
     modes: ModeSet,
 ) -> Result<ModalAnalysis, ProjectError> {
-    use rayon::prelude::*;
     let model = with_mass(project, model);
     let t0 = Instant::now();
-    let elems = (0..model.elements.len())
-        .into_par_iter()
-        .map(|e| crate::element::element_matrices(&model, e))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| ProjectError::Input(e.to_string()))?;
+    let elems = all_element_matrices(&model)?;
     let (topology, mut warnings) =
         Topology::new(&model, &elems).map_err(|e| ProjectError::Input(e.to_string()))?;
     let system = topology.assemble_values(&elems).map_err(|e| ProjectError::Input(e.to_string()))?;
@@ -852,22 +903,42 @@ pub fn response_stage(
     basis: &ModalBasis,
     exc: &ExcitationResult,
 ) -> Result<CaseResult, ProjectError> {
-    let mut r = response_stage_with_limits(project, case, basis, exc, &[])?;
+    let xi = damping_ratios(project, basis)?;
+    let mut r = response_stage_with_limits(project, case, basis, exc, &[], &xi)?;
     if project.outputs.iter().any(|o| o.limit.is_some()) {
         r.warnings.push("critical outputs ranked without the [[output]] limits".into());
     }
     Ok(r)
 }
 
+/// The damping ratio of each mode of `basis` under the project's `[damping]` (computed once
+/// per run: the response of every case, the sweeps and [`Artefacts::xi`] share it).
+pub fn damping_ratios(project: &Project, basis: &ModalBasis) -> Result<Vec<f64>, ProjectError> {
+    project
+        .damping
+        .ratios(&basis.omega)
+        .map_err(|e| ProjectError::Analysis(format!("{}: [damping]: {e}", project.file.display())))
+}
+
 /// [`response_stage`] with the limit of each basis output (from [`basis_stage_with_limits`];
-/// an empty slice means no limits).
+/// an empty slice means no limits) and the damping ratios `xi` of the basis's modes (from
+/// [`damping_ratios`]).
 pub fn response_stage_with_limits(
     project: &Project,
     case: &CaseSpec,
     basis: &ModalBasis,
     exc: &ExcitationResult,
     limits: &[Option<f64>],
+    xi: &[f64],
 ) -> Result<CaseResult, ProjectError> {
+    if xi.len() != basis.len() {
+        return Err(ProjectError::Analysis(format!(
+            "case \"{}\": {} damping ratios for {} modes",
+            case.name,
+            xi.len(),
+            basis.len()
+        )));
+    }
     if !limits.is_empty() && limits.len() != basis.outputs.len() {
         return Err(ProjectError::Analysis(format!(
             "case \"{}\": {} output limits for {} outputs",
@@ -877,11 +948,10 @@ pub fn response_stage_with_limits(
         )));
     }
     let analysis = |e: &dyn std::fmt::Display| ProjectError::Analysis(format!("case \"{}\": {e}", case.name));
-    let xi = project.damping.ratios(&basis.omega).map_err(|e| analysis(&e))?;
     let modes = basis
         .omega
         .iter()
-        .zip(&xi)
+        .zip(xi)
         .enumerate()
         .map(|(i, (w, x))| ModeReport { mode: i + 1, f_hz: w / (2.0 * std::f64::consts::PI), xi: *x })
         .collect();
@@ -893,7 +963,7 @@ pub fn response_stage_with_limits(
                 grid: GridOptions { coverage, ..GridOptions::default() },
                 ..PsdOptions::default()
             };
-            let engine = PsdEngine::new(basis, deck, &xi, &opts).map_err(|e| analysis(&e))?;
+            let engine = PsdEngine::new(basis, deck, xi, &opts).map_err(|e| analysis(&e))?;
             if let Some(c) = &engine.convergence {
                 if !c.converged {
                     warnings.push(format!(
@@ -903,13 +973,13 @@ pub fn response_stage_with_limits(
                 }
             }
             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
-            let grid = overlap::overlap_grid(basis, &xi, deck).map_err(|e| analysis(&e))?;
+            let grid = overlap::overlap_grid(basis, xi, deck).map_err(|e| analysis(&e))?;
             let total =
-                overlap::structure_overlap(basis, &xi, deck, None).map_err(|e| analysis(&e))?.total_percent;
+                overlap::structure_overlap(basis, xi, deck, None).map_err(|e| analysis(&e))?.total_percent;
             let mut outs = Vec::new();
             for o in &basis.outputs {
                 let ov =
-                    overlap::output_overlap(basis, &xi, o, deck, &grid, None).map_err(|e| analysis(&e))?;
+                    overlap::output_overlap(basis, xi, o, deck, &grid, None).map_err(|e| analysis(&e))?;
                 let r = summarize(&engine, o, duration_s, MaxOf::AbsY, None, ov).map_err(|e| analysis(&e))?;
                 outs.push(OutputReport {
                     name: r.name,
@@ -938,13 +1008,13 @@ pub fn response_stage_with_limits(
             if let Excitation::Amplitude(a) = &exc.excitation {
                 warnings.extend(rsm::band_warning(basis, a));
             }
-            let maxima = rsm::modal_maxima(basis, &xi, spectrum, RsmVariant::Peak, coverage)
+            let maxima = rsm::modal_maxima(basis, xi, spectrum, RsmVariant::Peak, coverage)
                 .map_err(|e| analysis(&e))?;
             let na = || Stat::na(RSM_NO_PSD);
-            let rigid = rsm::rigid_term(basis, &xi, spectrum);
+            let rigid = rsm::rigid_term(basis, xi, spectrum);
             let mut outs = Vec::new();
             for o in &basis.outputs {
-                let r = rsm::combine_with_rigid(basis, &xi, &maxima, o, DirectionRule::Srss, Some(&rigid))
+                let r = rsm::combine_with_rigid(basis, xi, &maxima, o, DirectionRule::Srss, Some(&rigid))
                     .map_err(|e| analysis(&e))?;
                 for w in r.warnings {
                     let w = format!("{}: {w}", o.name);
@@ -1107,6 +1177,10 @@ pub struct Pipeline {
     excitation: HashMap<String, Arc<ExcitationResult>>,
     response: HashMap<String, Arc<CaseResult>>,
     sweeps: HashMap<String, Arc<SweepResult>>,
+    /// The symbolic factorisation of the last eigen solve, kept for the next solve on the same
+    /// sparsity pattern (`crate::eigen::Symbolic::serves`): a density edit re-assembles and
+    /// refactorises numerically, but does not analyse again. Memory only.
+    symbolic: Option<crate::eigen::Symbolic>,
     /// Stage run counts since creation.
     pub counters: StageCounters,
     /// Use the on-disk mode cache in `<project>/.deckspec/` (default true).
@@ -1254,6 +1328,7 @@ impl Pipeline {
         let (analysis, source) = match loaded.map(|modes| analysis_from_modes(project, model, modes)) {
             Some(Ok(a)) => {
                 self.counters.modes_loaded += 1;
+                self.counters.assembly += 1;
                 (a, ModesSource::DiskCache)
             }
             other => {
@@ -1263,7 +1338,7 @@ impl Pipeline {
                     notices.push(n);
                 }
                 self.say(&format!("solving {} modes", m.modes));
-                let a = modes_stage(project, model)?;
+                let a = modes_stage_reusing(project, model, &mut self.symbolic, &mut self.counters)?;
                 self.counters.modes_solved += 1;
                 if self.disk_cache {
                     if let Err(e) = cache::store(&dir, &key, &a.modes) {
@@ -1332,6 +1407,8 @@ impl Pipeline {
 
         let damping = json_bytes(&project.damping);
         let coverage = json_bytes(&project.coverage);
+        // Once per run: every case, the sweeps and the artefacts use these ratios.
+        let xi = damping_ratios(project, &basis)?;
         let mut results = Vec::new();
         let mut used = Vec::new();
         for (case, (exc_key, exc)) in cases.iter().zip(&excitations) {
@@ -1348,7 +1425,7 @@ impl Pipeline {
             } else {
                 self.say(&format!("response: case \"{}\"", case.name));
                 let t0 = Instant::now();
-                let r = Arc::new(response_stage_with_limits(project, case, &basis, exc, &limits)?);
+                let r = Arc::new(response_stage_with_limits(project, case, &basis, exc, &limits, &xi)?);
                 t.response_s += t0.elapsed().as_secs_f64();
                 self.counters.response += 1;
                 self.response.insert(key.clone(), Arc::clone(&r));
@@ -1397,7 +1474,7 @@ impl Pipeline {
             } else {
                 self.say(&format!("sweep \"{}\" over case \"{}\"", spec.name, spec.case));
                 let t0 = Instant::now();
-                let r = Arc::new(sweep_stage(project, spec, swept, &files, scatter.as_ref(), &basis)?);
+                let r = Arc::new(sweep_stage(project, spec, swept, &files, scatter.as_ref(), &basis, &xi)?);
                 t.sweep_s += t0.elapsed().as_secs_f64();
                 self.counters.sweep += 1;
                 self.sweeps.insert(key.clone(), Arc::clone(&r));
@@ -1433,10 +1510,7 @@ impl Pipeline {
             counters: self.counters,
             sweeps,
             artefacts: Artefacts {
-                xi: project
-                    .damping
-                    .ratios(&basis.omega)
-                    .map_err(|e| RunStop::Failed(ProjectError::Analysis(e.to_string())))?,
+                xi,
                 model,
                 analysis,
                 basis,

@@ -21,7 +21,7 @@ use serde::Serialize;
 
 use super::ProjectError;
 use super::file::{CaseKind, CaseSpec, Project, SweepGrid, SweepSpec};
-use super::pipeline::{excitation_stage, response_stage};
+use super::pipeline::{excitation_stage, response_stage_with_limits};
 use crate::excitation::sea_state::ScatterDiagram;
 use crate::modal::ModalBasis;
 
@@ -107,6 +107,7 @@ pub fn sweep_stage(
     files: &[(PathBuf, String)],
     scatter: Option<&(PathBuf, String)>,
     basis: &ModalBasis,
+    xi: &[f64],
 ) -> Result<SweepResult, ProjectError> {
     let head = format!("{}: [[sweep]] \"{}\"", project.at(spec.loc), spec.name);
     let CaseKind::Sea { sea, heading_deg, .. } = &case.kind else {
@@ -177,7 +178,7 @@ pub fn sweep_stage(
                 }
             };
             let exc = excitation_stage(project, &c, files).map_err(at)?;
-            let r = response_stage(project, &c, basis, &exc).map_err(at)?;
+            let r = response_stage_with_limits(project, &c, basis, &exc, &[], xi).map_err(at)?;
             Ok(((i, j), r))
         })
         .collect::<Result<Vec<_>, ProjectError>>()?;

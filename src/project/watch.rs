@@ -22,8 +22,9 @@
 //!   gives a run that recovers.
 //! - **Polling fallback**: when the platform watcher cannot start or a folder cannot be
 //!   watched (inotify limits, permissions, some network file systems), or when asked, the
-//!   watcher polls: every `poll_interval` it compares each file's modification time and
-//!   length, and hashes the contents only when one moved. A notice says so.
+//!   watcher polls: every `poll_interval` it compares each file's modification time,
+//!   length and status-change time (so a `chmod` is seen too), and hashes the contents only
+//!   when one moved. A notice says so.
 
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -36,8 +37,10 @@ use notify::{EventKind, RecursiveMode, Watcher as _};
 
 use super::worker::Shared;
 
-/// Modification time and length of a file; `None` when it cannot be read.
-pub type Stamp = Option<(SystemTime, u64)>;
+/// Modification time, length and (on unix) status-change time in ns of a file; `None` when
+/// its metadata cannot be read. The status-change time moves on `chmod`/`chown`, which the
+/// modification time does not: polling sees a file made unreadable (or readable again).
+pub type Stamp = Option<(SystemTime, u64, i128)>;
 
 /// What a project's inputs are, right now.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -55,7 +58,14 @@ pub struct Fingerprint {
 
 fn stamp(path: &Path) -> Stamp {
     let m = std::fs::metadata(path).ok()?;
-    Some((m.modified().ok()?, m.len()))
+    #[cfg(unix)]
+    let changed = {
+        use std::os::unix::fs::MetadataExt as _;
+        i128::from(m.ctime()) * 1_000_000_000 + i128::from(m.ctime_nsec())
+    };
+    #[cfg(not(unix))]
+    let changed = 0;
+    Some((m.modified().ok()?, m.len(), changed))
 }
 
 /// A path as folder events will name it: the canonical folder joined with the file name
