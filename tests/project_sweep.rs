@@ -259,3 +259,55 @@ fn bad_sweeps_are_errors_with_positions() {
         "{e}"
     );
 }
+
+/// Every point of an Hs × Tp sweep against the same sea state run directly as a `[[case]]`
+/// (its own deck kernel, convergence check and output overlaps): the shared kernels (one per
+/// Tp) and the skipped per-point work change no number. Tolerance 1e-12 relative: the same
+/// operations in the same order; only parallel sums may associate differently.
+#[test]
+fn every_sweep_point_equals_its_direct_run() {
+    let hs = [2.0, 5.0];
+    let tp = [6.0, 9.0, 12.0];
+    let (_tmp, dir) = tutorial_with(
+        "[[sweep]]\nname = \"grid\"\ncase = \"design sea, beam\"\nhs = [2.0, 5.0]\ntp = [6.0, 9.0, 12.0]\n",
+    );
+    let base = std::fs::read_to_string(dir.join("project.toml")).expect("read");
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r = p.run(&load(&dir).expect("loads"), Some("design sea, beam")).expect("run");
+    let s = &r.sweeps[0];
+    assert_eq!(s.points, 6);
+    assert_eq!(s.deck_kernels, 3, "one deck kernel per Tp");
+    assert_eq!(s.convergence_checks, 4, "the four corners");
+    for (i, h) in hs.iter().enumerate() {
+        for (j, t) in tp.iter().enumerate() {
+            let from = "sea = { spectrum = \"jonswap\", hs = 5.0, tp = 9.0 }";
+            assert!(base.contains(from), "the tutorial's design sea changed");
+            let text =
+                base.replacen(from, &format!("sea = {{ spectrum = \"jonswap\", hs = {h}, tp = {t} }}"), 1);
+            std::fs::write(dir.join("project.toml"), text).expect("write");
+            let mut q = Pipeline::new();
+            q.disk_cache = false;
+            let d = q.run(&load(&dir).expect("loads"), Some("design sea, beam")).expect("direct run");
+            let c = &d.cases[0];
+            let ov = s.overlap_percent[i][j].expect("overlap");
+            assert!(close(ov, c.overlap_percent.value().expect("overlap")), "Hs {h} Tp {t}: overlap {ov}");
+            for (m, o) in s.expected_max.iter().zip(&c.outputs) {
+                match (m.values[i][j], o.davenport.expected_max.value()) {
+                    (Some(v), Some(w)) => assert!(close(v, w), "Hs {h} Tp {t} {}: {v} vs {w}", m.name),
+                    (None, None) => {}
+                    (a, b) => panic!("Hs {h} Tp {t} {}: sweep {a:?}, direct {b:?}", m.name),
+                }
+            }
+        }
+    }
+    // A Tp × heading sweep shares nothing across headings: one kernel per cell.
+    std::fs::write(
+        dir.join("project.toml"),
+        format!("{base}\n[[sweep]]\nname = \"th\"\ncase = \"design sea, beam\"\ntp = [7.0, 9.0]\nheading_deg = [60, 90]\n"),
+    )
+    .expect("write");
+    let r = p.run(&load(&dir).expect("loads"), Some("design sea, beam")).expect("run");
+    let th = r.sweeps.iter().find(|s| s.name == "th").expect("th sweep");
+    assert_eq!((th.points, th.deck_kernels), (4, 4));
+}

@@ -333,6 +333,20 @@ pub fn deck_psd(
             Ok((k, *w))
         })
         .collect::<Result<Vec<_>, ExcitationError>>()?;
+    deck_psd_from_kernels(spectrum, &kernels, range, request, options)
+}
+
+/// [`deck_psd`] from kernels already built for `request` (one per wave direction with its
+/// weight, on the wave range `range` = [`wave_range`] of `spectrum`): what a sweep over sea
+/// states of one heading and speed shares between its points. The same operations as
+/// [`deck_psd`], so the same result to the last bit.
+pub fn deck_psd_from_kernels(
+    spectrum: &WaveSpectrum,
+    kernels: &[(DeckKernel, f64)],
+    range: (f64, f64),
+    request: &DeckRequest,
+    options: &DeckOptions,
+) -> Result<(DeckPsd, DeckReport), ExcitationError> {
     let reach = kernels.iter().fold(0.0_f64, |m, (k, _)| m.max(k.omega_e_max()));
     let emax = match options.omega_e_max {
         None => reach,
@@ -351,7 +365,7 @@ pub fn deck_psd(
     let h = emax / (n_e - 1) as f64;
     let mut acc = vec![[Complex64::new(0.0, 0.0); 21]; n_e];
     let mut inside = 0.0;
-    for (k, w) in &kernels {
+    for (k, w) in kernels {
         inside = k.deposit(spectrum, *w, h, &mut acc);
     }
     let mean = [-G * options.trim_rad.sin(), G * options.heel_rad.sin(), 0.0, 0.0, 0.0, 0.0];
@@ -378,7 +392,7 @@ pub fn deck_psd(
         omega_e_max: emax,
         fold,
         rms,
-        n_directions: dirs.len(),
+        n_directions: kernels.len(),
     };
     Ok((psd, report))
 }

@@ -23,7 +23,9 @@ pub use super::worker::{Cancel, RunStop};
 use crate::assembly::{Topology, sym_upper_mul};
 use crate::eigen::{EigenOptions, ModeSet};
 use crate::excitation::base::{AmplitudeSpectrum, DeckPsd, DesignSpectrum};
-use crate::excitation::deck::{DeckOptions, DeckRequest, Vessel, deck_psd};
+use crate::excitation::deck::{
+    DeckKernel, DeckOptions, DeckRequest, Vessel, deck_psd_from_kernels, wave_range,
+};
 use crate::excitation::parametric_vessel::{ParametricVessel, RollSpec};
 use crate::excitation::rao::RaoTable;
 use crate::excitation::tables::{
@@ -680,6 +682,134 @@ fn peaks(rows: &[[f64; 6]]) -> [f64; 6] {
     std::array::from_fn(|k| rows.iter().map(|r| r[k]).fold(0.0, f64::max))
 }
 
+/// The wave spectrum of a sea state.
+pub fn sea_spectrum(sea: &super::file::SeaSpec) -> Result<WaveSpectrum, crate::excitation::ExcitationError> {
+    match sea.spectrum {
+        SpectrumName::Jonswap => WaveSpectrum::jonswap(sea.hs, sea.tp, sea.gamma),
+        SpectrumName::Pm => WaveSpectrum::pierson_moskowitz(sea.hs, sea.tp),
+        SpectrumName::Torsethaugen => WaveSpectrum::torsethaugen(sea.hs, sea.tp),
+    }
+}
+
+/// The vessel of a sea case: its RAO table (from `files`, the case's file texts) or its
+/// parametric description.
+pub fn case_vessel(
+    project: &Project,
+    case: &CaseSpec,
+    files: &[(PathBuf, String)],
+) -> Result<Vessel, ProjectError> {
+    let case_err = |e: &dyn std::fmt::Display| {
+        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    };
+    let CaseKind::Sea { vessel, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
+    match vessel {
+        VesselSpec::Rao(_) => {
+            let (name, t) = files.first().ok_or_else(|| case_err(&"RAO file not read"))?;
+            Ok(Vessel::Table(
+                RaoTable::parse(&show(name), t).map_err(|e| ProjectError::Input(e.to_string()))?,
+            ))
+        }
+        VesselSpec::Parametric(p) => {
+            let roll = match (p.gm_m, p.roll_period_s) {
+                (Some(gm), _) => RollSpec::Gm(gm),
+                (None, Some(t)) => RollSpec::PeriodS(t),
+                (None, None) => return Err(case_err(&"vessel: give gm_m or roll_period_s")),
+            };
+            let v = ParametricVessel::new(
+                p.length_m,
+                p.beam_m,
+                p.draught_m,
+                p.block_coefficient,
+                roll,
+                p.roll_damping,
+            )
+            .map_err(|e| case_err(&format!("vessel: {e}")))?;
+            Ok(Vessel::Parametric(v))
+        }
+    }
+}
+
+/// The deck request of a sea case (heading, speed, crane position); `None` for other kinds.
+pub fn sea_request(case: &CaseSpec) -> Option<DeckRequest> {
+    let CaseKind::Sea { crane_position_m, heading_deg, speed_kn, .. } = &case.kind else { return None };
+    Some(DeckRequest {
+        heading_rad: heading_deg.to_radians(),
+        speed_m_s: speed_kn * super::file::KNOT_M_S,
+        point_m: *crane_position_m,
+        spreading: None,
+    })
+}
+
+/// The deck kernel of a sea case (one long-crested direction, weight 1) on the wave range of
+/// `spectrum` and `vessel`, and that range; the request is checked as `deck_psd` checks it.
+pub fn sea_kernel(
+    project: &Project,
+    case: &CaseSpec,
+    spectrum: &WaveSpectrum,
+    vessel: &Vessel,
+    request: &DeckRequest,
+) -> Result<((DeckKernel, f64), (f64, f64)), ProjectError> {
+    let case_err = |e: &dyn std::fmt::Display| {
+        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    };
+    if !(request.speed_m_s.is_finite() && request.speed_m_s >= 0.0) {
+        return Err(case_err(&format!("ship speed must be finite and ≥ 0 (got {})", request.speed_m_s)));
+    }
+    if !request.heading_rad.is_finite() || request.point_m.iter().any(|p| !p.is_finite()) {
+        return Err(case_err(&"heading and deck point must be finite"));
+    }
+    let options = DeckOptions::default();
+    let range = wave_range(spectrum, vessel, &options).map_err(|e| case_err(&e))?;
+    let kernel = DeckKernel::new(
+        vessel,
+        request.heading_rad,
+        request.speed_m_s,
+        request.point_m,
+        range,
+        options.n_wave,
+    )
+    .map_err(|e| case_err(&e))?;
+    Ok(((kernel, 1.0), range))
+}
+
+/// The deck PSD of a sea case on deck kernels built for its request and wave range (shared by
+/// the points of a sweep with the same heading, speed and range), with the case's warnings:
+/// the parametric vessel's validity and the wave variance outside the RAO range.
+pub fn sea_deck_psd(
+    project: &Project,
+    case: &CaseSpec,
+    spectrum: &WaveSpectrum,
+    vessel: &Vessel,
+    request: &DeckRequest,
+    kernels: &[(DeckKernel, f64)],
+    range: (f64, f64),
+) -> Result<(DeckPsd, crate::excitation::deck::DeckReport, Vec<String>), ProjectError> {
+    let case_err = |e: &dyn std::fmt::Display| {
+        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    };
+    let CaseKind::Sea { sea, heading_deg, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
+    let mut warnings = Vec::new();
+    if let Vessel::Parametric(v) = vessel {
+        warnings.extend(
+            v.validity_warnings(request.speed_m_s)
+                .into_iter()
+                .chain(v.wave_validity_warning(sea.tp, heading_deg.to_radians()))
+                .map(|w| format!("parametric vessel outside its validity range: {w}")),
+        );
+    }
+    let (psd, report) = deck_psd_from_kernels(spectrum, kernels, range, request, &DeckOptions::default())
+        .map_err(|e| case_err(&e))?;
+    if report.wave_variance_fraction < 0.99 {
+        warnings.push(format!(
+            "the vessel's RAO range {:.3}–{:.3} rad/s holds only {:.1} % of the wave variance",
+            report.omega_wave_range.0,
+            report.omega_wave_range.1,
+            100.0 * report.wave_variance_fraction
+        ));
+    }
+    Ok((psd, report, warnings))
+}
+
 /// Excitation stage: the case's base excitation from its specification and file texts.
 pub fn excitation_stage(
     project: &Project,
@@ -706,59 +836,14 @@ pub fn excitation_stage(
             }
         };
     match &case.kind {
-        CaseKind::Sea { sea, vessel, crane_position_m, heading_deg, speed_kn, duration_h } => {
-            let spectrum = match sea.spectrum {
-                SpectrumName::Jonswap => WaveSpectrum::jonswap(sea.hs, sea.tp, sea.gamma),
-                SpectrumName::Pm => WaveSpectrum::pierson_moskowitz(sea.hs, sea.tp),
-                SpectrumName::Torsethaugen => WaveSpectrum::torsethaugen(sea.hs, sea.tp),
-            }
-            .map_err(|e| case_err(&e))?;
-            let speed_m_s = speed_kn * super::file::KNOT_M_S;
-            let vessel = match vessel {
-                VesselSpec::Rao(_) => {
-                    let (name, t) = text().ok_or_else(|| case_err(&"RAO file not read"))?;
-                    Vessel::Table(RaoTable::parse(&name, t).map_err(|e| input(&e))?)
-                }
-                VesselSpec::Parametric(p) => {
-                    let roll = match (p.gm_m, p.roll_period_s) {
-                        (Some(gm), _) => RollSpec::Gm(gm),
-                        (None, Some(t)) => RollSpec::PeriodS(t),
-                        (None, None) => return Err(case_err(&"vessel: give gm_m or roll_period_s")),
-                    };
-                    let v = ParametricVessel::new(
-                        p.length_m,
-                        p.beam_m,
-                        p.draught_m,
-                        p.block_coefficient,
-                        roll,
-                        p.roll_damping,
-                    )
-                    .map_err(|e| case_err(&format!("vessel: {e}")))?;
-                    warnings.extend(
-                        v.validity_warnings(speed_m_s)
-                            .into_iter()
-                            .chain(v.wave_validity_warning(sea.tp, heading_deg.to_radians()))
-                            .map(|w| format!("parametric vessel outside its validity range: {w}")),
-                    );
-                    Vessel::Parametric(v)
-                }
-            };
-            let request = DeckRequest {
-                heading_rad: heading_deg.to_radians(),
-                speed_m_s,
-                point_m: *crane_position_m,
-                spreading: None,
-            };
-            let (psd, report) =
-                deck_psd(&spectrum, &vessel, &request, &DeckOptions::default()).map_err(|e| case_err(&e))?;
-            if report.wave_variance_fraction < 0.99 {
-                warnings.push(format!(
-                    "the vessel's RAO range {:.3}–{:.3} rad/s holds only {:.1} % of the wave variance",
-                    report.omega_wave_range.0,
-                    report.omega_wave_range.1,
-                    100.0 * report.wave_variance_fraction
-                ));
-            }
+        CaseKind::Sea { sea, duration_h, .. } => {
+            let spectrum = sea_spectrum(sea).map_err(|e| case_err(&e))?;
+            let vessel = case_vessel(project, case, files)?;
+            let request = sea_request(case).ok_or_else(|| case_err(&"not a sea case"))?;
+            let (kernel, range) = sea_kernel(project, case, &spectrum, &vessel, &request)?;
+            let (psd, report, w) =
+                sea_deck_psd(project, case, &spectrum, &vessel, &request, &[kernel], range)?;
+            warnings.extend(w);
             let range = (psd.omega[0], psd.omega[psd.omega.len() - 1]);
             Ok(ExcitationResult {
                 excitation: Excitation::Psd(psd),
@@ -894,6 +979,76 @@ const PSD_NO_RSM: &str = "PSD case: the response-spectrum method needs an amplit
                           Davenport extremes are the results here";
 const RSM_NO_PSD: &str = "response-spectrum case: no PSD, so no σ, ν₀⁺ or Davenport extremes";
 
+/// What a PSD evaluation computes besides σ, ν₀⁺ and the Davenport extremes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PsdPoint {
+    /// Refine the integration grid once and warn when a modal variance changes by more than
+    /// the tolerance (`PsdOptions::check_convergence`).
+    pub check_convergence: bool,
+    /// Each output's overlap with the excitation (per output; the structure's overlap is
+    /// always computed).
+    pub output_overlaps: bool,
+}
+
+impl PsdPoint {
+    /// A `[[case]]`: everything.
+    pub const CASE: Self = Self { check_convergence: true, output_overlaps: true };
+}
+
+/// The PSD results of every output of `basis` under the deck PSD `deck`: the output reports,
+/// the structure/excitation overlap and warnings (grid convergence).
+pub fn psd_outputs(
+    project: &Project,
+    basis: &ModalBasis,
+    xi: &[f64],
+    deck: &DeckPsd,
+    duration_s: f64,
+    what: PsdPoint,
+) -> Result<(Vec<OutputReport>, Stat, Vec<String>), crate::response::ResponseError> {
+    let mut warnings = Vec::new();
+    let opts = PsdOptions {
+        grid: GridOptions { coverage: project.coverage, ..GridOptions::default() },
+        check_convergence: what.check_convergence,
+        ..PsdOptions::default()
+    };
+    let engine = PsdEngine::new(basis, deck, xi, &opts)?;
+    if let Some(c) = &engine.convergence {
+        if !c.converged {
+            warnings.push(format!(
+                "PSD grid not converged: mode {} changes by {:.2e} on refinement (tolerance {:.0e})",
+                c.worst_mode, c.max_rel_change, c.tol
+            ));
+        }
+    }
+    let total = overlap::structure_overlap(basis, xi, deck, None)?.total_percent;
+    let overlaps = if what.output_overlaps {
+        let grid = overlap::overlap_grid(basis, xi, deck)?;
+        overlap::output_overlaps(basis, xi, &basis.outputs, deck, &grid, None)?
+    } else {
+        vec![Stat::na("not computed for sweep points"); basis.outputs.len()]
+    };
+    let mut outs = Vec::with_capacity(basis.outputs.len());
+    for (o, ov) in basis.outputs.iter().zip(overlaps) {
+        let r = summarize(&engine, o, duration_s, MaxOf::AbsY, None, ov)?;
+        outs.push(OutputReport {
+            name: r.name,
+            unit: r.unit,
+            rms: Stat::finite_or(r.rms, "non-finite σ"),
+            mean: Stat::finite_or(r.mean, "non-finite mean"),
+            nu0_hz: r.nu0_hz,
+            davenport: DavenportReport {
+                max_of: r.davenport.max_of,
+                peak_factor: r.davenport.peak_factor,
+                peak_factor_std: r.davenport.peak_factor_std,
+                expected_max: r.davenport.expected_max,
+            },
+            rsm: RsmReport::NotApplicable { not_applicable: PSD_NO_RSM.into() },
+            overlap_percent: r.overlap_percent,
+        });
+    }
+    Ok((outs, total, warnings))
+}
+
 /// Response stage: results of one case from the basis, damping and excitation. The
 /// critical-outputs ranking here has no limits (a warning says so when the project gives
 /// some): [`Pipeline::run`] uses [`response_stage_with_limits`].
@@ -959,44 +1114,10 @@ pub fn response_stage_with_limits(
     let coverage = project.coverage;
     let (outputs, overlap_percent) = match &exc.excitation {
         Excitation::Psd(deck) => {
-            let opts = PsdOptions {
-                grid: GridOptions { coverage, ..GridOptions::default() },
-                ..PsdOptions::default()
-            };
-            let engine = PsdEngine::new(basis, deck, xi, &opts).map_err(|e| analysis(&e))?;
-            if let Some(c) = &engine.convergence {
-                if !c.converged {
-                    warnings.push(format!(
-                        "PSD grid not converged: mode {} changes by {:.2e} on refinement (tolerance {:.0e})",
-                        c.worst_mode, c.max_rel_change, c.tol
-                    ));
-                }
-            }
             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
-            let grid = overlap::overlap_grid(basis, xi, deck).map_err(|e| analysis(&e))?;
-            let total =
-                overlap::structure_overlap(basis, xi, deck, None).map_err(|e| analysis(&e))?.total_percent;
-            let mut outs = Vec::new();
-            for o in &basis.outputs {
-                let ov =
-                    overlap::output_overlap(basis, xi, o, deck, &grid, None).map_err(|e| analysis(&e))?;
-                let r = summarize(&engine, o, duration_s, MaxOf::AbsY, None, ov).map_err(|e| analysis(&e))?;
-                outs.push(OutputReport {
-                    name: r.name,
-                    unit: r.unit,
-                    rms: Stat::finite_or(r.rms, "non-finite σ"),
-                    mean: Stat::finite_or(r.mean, "non-finite mean"),
-                    nu0_hz: r.nu0_hz,
-                    davenport: DavenportReport {
-                        max_of: r.davenport.max_of,
-                        peak_factor: r.davenport.peak_factor,
-                        peak_factor_std: r.davenport.peak_factor_std,
-                        expected_max: r.davenport.expected_max,
-                    },
-                    rsm: RsmReport::NotApplicable { not_applicable: PSD_NO_RSM.into() },
-                    overlap_percent: r.overlap_percent,
-                });
-            }
+            let (outs, total, w) = psd_outputs(project, basis, xi, deck, duration_s, PsdPoint::CASE)
+                .map_err(|e| analysis(&e))?;
+            warnings.extend(w);
             (outs, total)
         }
         Excitation::Amplitude(_) | Excitation::Design(_) => {

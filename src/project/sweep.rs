@@ -1,12 +1,30 @@
 //! The sweep stage: a `[[sweep]]`'s sea states (an Hs × Tp or Tp × heading grid, or the
 //! cells of a scatter diagram) run over a sea case's vessel, crane position, speed, duration
-//! and spectrum family, on the modal basis of the run.
+//! and spectrum family, on the modal basis and damping of the run.
 //!
 //! Each point is the case itself with the swept values put in (Hs and Tp, or Tp and the
-//! heading) and goes through the same excitation and response stage functions as a case, so a
-//! sweep point equals the same sea state run as a `[[case]]` (to round-off: the same
-//! operations in the same order). A JONSWAP case's explicit `gamma` is kept at every point;
-//! without one each point takes the default γ(Hs, Tp). Points run in parallel (rayon).
+//! heading) and gives the numbers the same sea state gives as a `[[case]]`, bit for bit (tested
+//! to 1e-12): the same spectrum, deck PSD and PSD engine functions in the same order. What a
+//! point does not redo:
+//! - **the vessel** (an RAO table is parsed once);
+//! - **the deck-motion kernel** (the vessel's RAOs at the crane position on the wave grid, for
+//!   one heading and speed): built once per distinct heading and wave range and shared. The
+//!   range is the spectrum's support cut to the RAO range, which for the parametric families
+//!   depends on Tp only, so an Hs × Tp sweep builds one kernel per Tp and a scatter diagram
+//!   one per Tp column;
+//! - **the per-output overlaps** (a sweep reports the structure's overlap only);
+//! - **the grid-convergence check** except at the sweep's corner sea states. Why that
+//!   suffices: the integration grid is the deck table's nodes, a background and one peak
+//!   cluster per mode. The clusters depend on the modes and damping only, the same at every
+//!   point, and the deck table always spans the point's own spectrum (0.3–20 ωp on 2,000
+//!   encounter-frequency points), so it resolves every point's spectrum with the same
+//!   relative resolution. What changes over a sweep is where the spectrum sits relative to the
+//!   modes, and that is most extreme at the corners (shortest and longest Tp, lowest and
+//!   highest Hs or heading); a corner that does not converge warns as a case does. The check
+//!   never changes a value, only whether the warning is given.
+//!
+//! A JONSWAP case's explicit `gamma` is kept at every point; without one each point takes the
+//! default γ(Hs, Tp). Points run in parallel (rayon).
 //!
 //! Results are matrices over the two axes (`values[i][j]` at `rows.values[i]`,
 //! `columns.values[j]`): the structure/excitation overlap (%), and per `[[output]]` and unit
@@ -21,7 +39,10 @@ use serde::Serialize;
 
 use super::ProjectError;
 use super::file::{CaseKind, CaseSpec, Project, SweepGrid, SweepSpec};
-use super::pipeline::{excitation_stage, response_stage_with_limits};
+use super::pipeline::{
+    OutputReport, PsdPoint, case_vessel, psd_outputs, sea_deck_psd, sea_kernel, sea_request, sea_spectrum,
+};
+use crate::excitation::deck::{DeckOptions, wave_range};
 use crate::excitation::sea_state::ScatterDiagram;
 use crate::modal::ModalBasis;
 
@@ -70,6 +91,11 @@ pub struct SweepResult {
     pub probability: Option<Vec<Vec<f64>>>,
     /// Sea states run.
     pub points: usize,
+    /// Deck-motion kernels built: one per distinct heading and wave range, shared by its
+    /// points (an Hs × Tp sweep builds one per Tp).
+    pub deck_kernels: usize,
+    /// Sea states at which the PSD grid convergence was checked (the corners).
+    pub convergence_checks: usize,
     /// Structure/excitation overlap (all directions, %).
     pub overlap_percent: Vec<Vec<Option<f64>>>,
     /// Per `[[output]]` and unit: the largest expected maximum over its components of that
@@ -95,6 +121,42 @@ fn owner(project: &Project, component: &str) -> Option<usize> {
         .filter(|(_, o)| component.strip_prefix(o.name.as_str()).is_some_and(|r| r.starts_with(' ')))
         .max_by_key(|(_, o)| o.name.len())
         .map(|(i, _)| i)
+}
+
+/// One sea state of a sweep, before its deck PSD.
+struct Point {
+    i: usize,
+    j: usize,
+    case: CaseSpec,
+    spectrum: crate::excitation::wave::WaveSpectrum,
+    request: crate::excitation::deck::DeckRequest,
+    range: (f64, f64),
+}
+
+/// What a sweep keeps of one sea state.
+struct PointResult {
+    overlap_percent: crate::response::Stat,
+    outputs: Vec<OutputReport>,
+    warnings: Vec<String>,
+}
+
+/// The corner cells of the cells run: (first row, last row) × (first column, last column)
+/// among them; when a corner is not run (a scatter cell of probability 0), the run cell of that
+/// row extreme closest to the column extreme.
+fn corners(cells: &[(usize, usize)]) -> Vec<(usize, usize)> {
+    let (Some(imin), Some(imax)) = (cells.iter().map(|c| c.0).min(), cells.iter().map(|c| c.0).max()) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for i in [imin, imax] {
+        let row: Vec<usize> = cells.iter().filter(|c| c.0 == i).map(|c| c.1).collect();
+        for j in [row.iter().min(), row.iter().max()].into_iter().flatten() {
+            if !out.contains(&(i, *j)) {
+                out.push((i, *j));
+            }
+        }
+    }
+    out
 }
 
 /// Sweep stage: runs every sea state of `spec` over `case` (a sea case) on `basis`. `files`
@@ -163,25 +225,94 @@ pub fn sweep_stage(
         }
         c
     };
-    let results = cells
-        .par_iter()
+    // The vessel once; each point's spectrum, request and wave range; one deck kernel per
+    // distinct (heading, wave range): the kernel samples the vessel's RAOs at the deck point
+    // for one heading and speed on the wave grid of the range, which depends on the sea state
+    // only through the spectrum's support (Tp for the parametric families). A point's deck
+    // PSD on the shared kernel is bit for bit the one of its own run (same operations).
+    let at = |i: usize, j: usize, e: ProjectError| {
+        let msg = format!(
+            "{head}: sea state {} = {}, {} = {}: {e}",
+            rows.name, rows.values[i], columns.name, columns.values[j]
+        );
+        match e {
+            ProjectError::Input(_) => ProjectError::Input(msg),
+            ProjectError::Analysis(_) => ProjectError::Analysis(msg),
+        }
+    };
+    let vessel = case_vessel(project, case, files)?;
+    let points = cells
+        .iter()
         .map(|&(i, j)| {
             let c = point_case(i, j);
-            let at = |e: ProjectError| {
-                let msg = format!(
-                    "{head}: sea state {} = {}, {} = {}: {e}",
-                    rows.name, rows.values[i], columns.name, columns.values[j]
-                );
-                match e {
-                    ProjectError::Input(_) => ProjectError::Input(msg),
-                    ProjectError::Analysis(_) => ProjectError::Analysis(msg),
-                }
-            };
-            let exc = excitation_stage(project, &c, files).map_err(at)?;
-            let r = response_stage_with_limits(project, &c, basis, &exc, &[], xi).map_err(at)?;
-            Ok(((i, j), r))
+            let CaseKind::Sea { sea, .. } = &c.kind else { unreachable!("a sea case, checked above") };
+            let spectrum = sea_spectrum(sea).map_err(|e| {
+                at(i, j, ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(c.loc), c.name)))
+            })?;
+            let request =
+                sea_request(&c).ok_or_else(|| at(i, j, ProjectError::Input("not a sea case".into())))?;
+            let range = wave_range(&spectrum, &vessel, &DeckOptions::default()).map_err(|e| {
+                at(i, j, ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(c.loc), c.name)))
+            })?;
+            Ok(Point { i, j, case: c, spectrum, request, range })
         })
         .collect::<Result<Vec<_>, ProjectError>>()?;
+    let mut kernel_of: Vec<usize> = Vec::with_capacity(points.len());
+    let mut firsts: Vec<usize> = Vec::new();
+    for (n, p) in points.iter().enumerate() {
+        let same = |q: &Point| {
+            q.request.heading_rad.to_bits() == p.request.heading_rad.to_bits()
+                && q.range.0.to_bits() == p.range.0.to_bits()
+                && q.range.1.to_bits() == p.range.1.to_bits()
+        };
+        match firsts.iter().position(|&f| same(&points[f])) {
+            Some(k) => kernel_of.push(k),
+            None => {
+                kernel_of.push(firsts.len());
+                firsts.push(n);
+            }
+        }
+    }
+    let kernels = firsts
+        .par_iter()
+        .map(|&f| {
+            let p = &points[f];
+            sea_kernel(project, &p.case, &p.spectrum, &vessel, &p.request)
+                .map(|(k, _)| k)
+                .map_err(|e| at(p.i, p.j, e))
+        })
+        .collect::<Result<Vec<_>, ProjectError>>()?;
+    // The grid-convergence check runs at the sweep's corner sea states only (see the module
+    // docs for why that suffices).
+    let corner = corners(&cells);
+    let duration_s = match &case.kind {
+        CaseKind::Sea { duration_h, .. } => duration_h * 3600.0,
+        _ => 0.0,
+    };
+    let results = points
+        .par_iter()
+        .zip(&kernel_of)
+        .map(|(p, &k)| {
+            let (deck, _, mut warnings) = sea_deck_psd(
+                project,
+                &p.case,
+                &p.spectrum,
+                &vessel,
+                &p.request,
+                std::slice::from_ref(&kernels[k]),
+                p.range,
+            )
+            .map_err(|e| at(p.i, p.j, e))?;
+            let what = PsdPoint { check_convergence: corner.contains(&(p.i, p.j)), output_overlaps: false };
+            let (outputs, overlap, w) =
+                psd_outputs(project, basis, xi, &deck, duration_s, what).map_err(|e| {
+                    at(p.i, p.j, ProjectError::Analysis(format!("case \"{}\": {e}", p.case.name)))
+                })?;
+            warnings.extend(w);
+            Ok(((p.i, p.j), PointResult { overlap_percent: overlap, outputs, warnings }))
+        })
+        .collect::<Result<Vec<_>, ProjectError>>()?;
+    let kernels_built = kernels.len();
 
     let empty = || vec![vec![None; nc]; nr];
     let mut overlap = empty();
@@ -232,6 +363,8 @@ pub fn sweep_stage(
         columns,
         probability,
         points: results.len(),
+        deck_kernels: kernels_built,
+        convergence_checks: corner.len(),
         overlap_percent: overlap,
         worst_expected_max: {
             worst.sort_by_key(|(n, _)| *n);

@@ -139,45 +139,73 @@ pub fn output_overlap(
     grid: &FrequencyGrid,
     direction: Option<usize>,
 ) -> Result<Stat, ResponseError> {
-    if output.derivative != 0 {
-        return Ok(Stat::na("acceleration output: its white-noise response density has infinite area"));
+    let mut v = output_overlaps(basis, xi, std::slice::from_ref(output), deck, grid, direction)?;
+    Ok(v.pop().unwrap_or_else(|| Stat::na("no output")))
+}
+
+/// [`output_overlap`] of several outputs on one grid: the excitation density and the modal
+/// transfer functions H_ρ(ω_j) are sampled once for all of them (term for term the same
+/// values as one call per output).
+pub fn output_overlaps(
+    basis: &ModalBasis,
+    xi: &[f64],
+    outputs: &[OutputCoefficients],
+    deck: &DeckPsd,
+    grid: &FrequencyGrid,
+    direction: Option<usize>,
+) -> Result<Vec<Stat>, ResponseError> {
+    if outputs.iter().all(|o| o.derivative != 0) {
+        return Ok(outputs.iter().map(|_| acceleration_na()).collect());
     }
     let dirs = directions(deck, direction)?;
     let pe = excitation_density(deck, grid, direction)?;
     let v = basis.len();
     let integ: Vec<f64> = (0..v).map(|r| h_abs2_integral(basis.omega[r], xi[r])).collect();
-    let mut area = 0.0;
-    for &k in &dirs {
-        let a: Vec<f64> = (0..v).map(|r| output.modal[r] * basis.participation[r][k]).collect();
-        for i in 0..v {
-            for j in 0..v {
-                if a[i] != 0.0 && a[j] != 0.0 {
-                    let r = basis.omega[j] / basis.omega[i];
-                    area += a[i] * a[j] * cqc_coefficient(xi[i], xi[j], r) * (integ[i] * integ[j]).sqrt();
+    let hs: Vec<Vec<num_complex::Complex64>> =
+        grid.omega.iter().map(|&w| (0..v).map(|r| h(basis.omega[r], xi[r], w)).collect()).collect();
+    let mut out = Vec::with_capacity(outputs.len());
+    for output in outputs {
+        if output.derivative != 0 {
+            out.push(acceleration_na());
+            continue;
+        }
+        let mut area = 0.0;
+        for &k in &dirs {
+            let a: Vec<f64> = (0..v).map(|r| output.modal[r] * basis.participation[r][k]).collect();
+            for i in 0..v {
+                for j in 0..v {
+                    if a[i] != 0.0 && a[j] != 0.0 {
+                        let r = basis.omega[j] / basis.omega[i];
+                        area += a[i] * a[j] * cqc_coefficient(xi[i], xi[j], r) * (integ[i] * integ[j]).sqrt();
+                    }
                 }
             }
         }
+        if area <= 0.0 {
+            out.push(Stat::na("the output does not respond to the excited directions"));
+            continue;
+        }
+        let py: Vec<f64> = hs
+            .iter()
+            .map(|hs| {
+                dirs.iter()
+                    .map(|&k| {
+                        (0..v)
+                            .map(|r| hs[r] * (output.modal[r] * basis.participation[r][k]))
+                            .sum::<num_complex::Complex64>()
+                            .norm_sqr()
+                    })
+                    .sum::<f64>()
+                    / area
+            })
+            .collect();
+        out.push(Stat::Value(100.0 * overlap_coefficient(grid, &py, &pe)));
     }
-    if area <= 0.0 {
-        return Ok(Stat::na("the output does not respond to the excited directions"));
-    }
-    let py: Vec<f64> = grid
-        .omega
-        .iter()
-        .map(|&w| {
-            let hs: Vec<_> = (0..v).map(|r| h(basis.omega[r], xi[r], w)).collect();
-            dirs.iter()
-                .map(|&k| {
-                    (0..v)
-                        .map(|r| hs[r] * (output.modal[r] * basis.participation[r][k]))
-                        .sum::<num_complex::Complex64>()
-                        .norm_sqr()
-                })
-                .sum::<f64>()
-                / area
-        })
-        .collect();
-    Ok(Stat::Value(100.0 * overlap_coefficient(grid, &py, &pe)))
+    Ok(out)
+}
+
+fn acceleration_na() -> Stat {
+    Stat::na("acceleration output: its white-noise response density has infinite area")
 }
 
 /// Dynamic amplification σ_y/σ_y,quasi-static (METHOD §6): ≈ 1 when the structure follows the
