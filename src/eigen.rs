@@ -168,19 +168,16 @@ pub fn solve_with(
     } else {
         let t_symbolic = std::time::Instant::now();
         let own;
-        let symbolic = match symbolic {
-            Some(s) => {
-                if !s.serves(sys) {
-                    return Err(EigenError::Faer(
-                        "the symbolic analysis given is of another sparsity pattern".into(),
-                    ));
-                }
-                s
+        let symbolic = if let Some(s) = symbolic {
+            if !s.serves(sys) {
+                return Err(EigenError::Faer(
+                    "the symbolic analysis given is of another sparsity pattern".into(),
+                ));
             }
-            None => {
-                own = factor::Symbolic::new(sys)?;
-                &own
-            }
+            s
+        } else {
+            own = factor::Symbolic::new(sys)?;
+            &own
         };
         let symbolic_s = t_symbolic.elapsed().as_secs_f64();
         let (lambda, phi, mut stats) = lanczos::solve(sys, symbolic, shift, wanted, opts)?;

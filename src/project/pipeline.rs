@@ -740,6 +740,9 @@ pub fn sea_request(case: &CaseSpec) -> Option<DeckRequest> {
     })
 }
 
+/// A deck kernel with its direction weight.
+pub type WeightedKernel = (DeckKernel, f64);
+
 /// The deck kernel of a sea case (one long-crested direction, weight 1) on the wave range of
 /// `spectrum` and `vessel`, and that range; the request is checked as `deck_psd` checks it.
 pub fn sea_kernel(
@@ -748,7 +751,7 @@ pub fn sea_kernel(
     spectrum: &WaveSpectrum,
     vessel: &Vessel,
     request: &DeckRequest,
-) -> Result<((DeckKernel, f64), (f64, f64)), ProjectError> {
+) -> Result<(WeightedKernel, (f64, f64)), ProjectError> {
     let case_err = |e: &dyn std::fmt::Display| {
         ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
     };

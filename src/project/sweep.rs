@@ -265,12 +265,11 @@ pub fn sweep_stage(
                 && q.range.0.to_bits() == p.range.0.to_bits()
                 && q.range.1.to_bits() == p.range.1.to_bits()
         };
-        match firsts.iter().position(|&f| same(&points[f])) {
-            Some(k) => kernel_of.push(k),
-            None => {
-                kernel_of.push(firsts.len());
-                firsts.push(n);
-            }
+        if let Some(k) = firsts.iter().position(|&f| same(&points[f])) {
+            kernel_of.push(k);
+        } else {
+            kernel_of.push(firsts.len());
+            firsts.push(n);
         }
     }
     let kernels = firsts
