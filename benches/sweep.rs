@@ -68,6 +68,39 @@ fn main() -> anyhow::Result<()> {
         sweep * 1e3,
         sweep * 1e3 / 100.0
     );
+    println!(
+        "  shared deck kernels {} for {} sea states, convergence checked at {}",
+        r.sweeps[0].deck_kernels, r.sweeps[0].points, r.sweeps[0].convergence_checks
+    );
     println!("counters: {:?}", p.counters);
+
+    // The per-point cost before the sweep shared work: each point as a whole case (its own
+    // deck kernel, grid-convergence check and output overlaps), on 10 of the points.
+    use deckspec::project::file::CaseKind;
+    use deckspec::project::pipeline::{
+        basis_stage, case_files, excitation_stage, modes_stage, parse_stage, response_stage,
+    };
+    let model = parse_stage(&project.model.file)?;
+    let analysis = modes_stage(&project, &model)?;
+    let basis = basis_stage(&project, &model, &analysis)?;
+    let case =
+        project.cases.iter().find(|c| c.name == "design sea, beam").ok_or_else(|| anyhow::anyhow!("case"))?;
+    let files = case_files(case)?;
+    let mut per = Vec::new();
+    for k in 0..10 {
+        let mut c = case.clone();
+        if let CaseKind::Sea { sea, .. } = &mut c.kind {
+            sea.hs = 1.0 + f64::from(k % 10);
+            sea.tp = 4.0 + 1.5 * f64::from(k);
+        }
+        let t0 = Instant::now();
+        let e = excitation_stage(&project, &c, &files)?;
+        let _ = response_stage(&project, &c, &basis, &e)?;
+        per.push(t0.elapsed().as_secs_f64());
+    }
+    println!(
+        "a sea state run as a whole case (the sweep's per-point path before): median {:.2} ms",
+        median(per) * 1e3
+    );
     Ok(())
 }
