@@ -1533,31 +1533,56 @@ impl Pipeline {
         let coverage = json_bytes(&project.coverage);
         // Once per run: every case, the sweeps and the artefacts use these ratios.
         let xi = damping_ratios(project, &basis)?;
-        let mut results = Vec::new();
-        let mut used = Vec::new();
-        for (case, (exc_key, exc)) in cases.iter().zip(&excitations) {
-            cancel.check()?;
-            let key = hash_parts(&[
-                basis_key.as_bytes(),
-                exc_key.as_bytes(),
-                &damping,
-                &coverage,
-                case.name.as_bytes(),
-            ]);
-            let r = if let Some(r) = self.response.get(&key) {
-                Arc::clone(r)
-            } else {
-                self.say(&format!("response: case \"{}\"", case.name));
-                let t0 = Instant::now();
-                let r = Arc::new(response_stage_with_limits(project, case, &basis, exc, &limits, &xi)?);
-                t.response_s += t0.elapsed().as_secs_f64();
-                self.counters.response += 1;
-                self.response.insert(key.clone(), Arc::clone(&r));
-                r
-            };
-            used.push(key);
-            results.push(r);
+        // The cases missing from the cache run in parallel (they are independent; the PSD
+        // engine's own parallel parts leave serial stretches, e.g. the grid sampling of the
+        // deck PSD, that a second case fills). Cancellation is checked before them.
+        let used: Vec<String> = cases
+            .iter()
+            .zip(&excitations)
+            .map(|(case, (exc_key, _))| {
+                hash_parts(&[
+                    basis_key.as_bytes(),
+                    exc_key.as_bytes(),
+                    &damping,
+                    &coverage,
+                    case.name.as_bytes(),
+                ])
+            })
+            .collect();
+        cancel.check()?;
+        let todo: Vec<usize> = (0..cases.len()).filter(|&i| !self.response.contains_key(&used[i])).collect();
+        for &i in &todo {
+            self.say(&format!("response: case \"{}\"", cases[i].name));
         }
+        let t0 = Instant::now();
+        let computed = {
+            use rayon::prelude::*;
+            todo.par_iter()
+                .map(|&i| {
+                    response_stage_with_limits(project, cases[i], &basis, &excitations[i].1, &limits, &xi)
+                        .map(|r| (i, Arc::new(r)))
+                })
+                .collect::<Vec<_>>()
+                .into_iter()
+                // The first failing case in the project's order, as a serial loop would report.
+                .collect::<Result<Vec<_>, ProjectError>>()?
+        };
+        if !todo.is_empty() {
+            t.response_s += t0.elapsed().as_secs_f64();
+        }
+        for (i, r) in computed {
+            self.counters.response += 1;
+            self.response.insert(used[i].clone(), r);
+        }
+        let results: Vec<Arc<CaseResult>> = used
+            .iter()
+            .map(|k| {
+                self.response
+                    .get(k)
+                    .map(Arc::clone)
+                    .ok_or_else(|| ProjectError::Analysis("response missing from the cache".into()))
+            })
+            .collect::<Result<_, _>>()?;
         // Sweeps over the run's cases: keyed by the basis, the sweep, the swept case's spec and
         // files, the scatter file, damping and coverage (a damping edit reruns them on the
         // same basis; a sea-state edit of another case does not).
