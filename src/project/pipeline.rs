@@ -23,7 +23,9 @@ pub use super::worker::{Cancel, RunStop};
 use crate::assembly::{Topology, sym_upper_mul};
 use crate::eigen::{EigenOptions, ModeSet};
 use crate::excitation::base::{AmplitudeSpectrum, DeckPsd, DesignSpectrum};
-use crate::excitation::deck::{DeckOptions, DeckRequest, Vessel, deck_psd};
+use crate::excitation::deck::{
+    DeckKernel, DeckOptions, DeckRequest, Vessel, deck_psd_from_kernels, wave_range,
+};
 use crate::excitation::parametric_vessel::{ParametricVessel, RollSpec};
 use crate::excitation::rao::RaoTable;
 use crate::excitation::tables::{
@@ -66,6 +68,13 @@ pub struct StageCounters {
     pub modes_solved: usize,
     /// Modes taken from the on-disk cache.
     pub modes_loaded: usize,
+    /// Assemblies of K and M (for a solve, or around cached modes).
+    pub assembly: usize,
+    /// Symbolic Cholesky analyses (ordering and symbolic factor of the compressed pattern);
+    /// an eigen solve on the same pattern as the last one (a density edit) reuses it.
+    pub symbolic: usize,
+    /// Numeric factorisations of K − σM (one per sparse eigen solve; dense solves have none).
+    pub numeric_factor: usize,
     /// Output-coefficient (modal basis) builds.
     pub basis: usize,
     pub excitation: usize,
@@ -328,20 +337,64 @@ pub fn modes_stage(project: &Project, model: &Model) -> Result<ModalAnalysis, Pr
         .map_err(|e| ProjectError::Analysis(e.to_string()))
 }
 
+/// Element matrices of every element of `model` (in parallel).
+fn all_element_matrices(model: &Model) -> Result<Vec<crate::element::ElementMatrices>, ProjectError> {
+    use rayon::prelude::*;
+    (0..model.elements.len())
+        .into_par_iter()
+        .map(|e| crate::element::element_matrices(model, e))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| ProjectError::Input(e.to_string()))
+}
+
+/// [`modes_stage`] reusing `symbolic` (the pipeline's kept symbolic factorisation) when it
+/// serves the assembled matrices (same pattern, `eigen::Symbolic::serves`), else analysing
+/// afresh and keeping that; the counters say what ran. The same modes as [`modes_stage`] to
+/// rounding (a reused analysis may order the elimination differently).
+fn modes_stage_reusing(
+    project: &Project,
+    model: &Model,
+    symbolic: &mut Option<crate::eigen::Symbolic>,
+    counters: &mut StageCounters,
+) -> Result<ModalAnalysis, ProjectError> {
+    use crate::eigen;
+    let model = with_mass(project, model);
+    let opts = modal_options(project, &model);
+    let t0 = Instant::now();
+    let elems = all_element_matrices(&model)?;
+    let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
+    let solve = |system: &crate::assembly::SystemMatrices| {
+        counters.assembly += 1;
+        if !eigen::needs_symbolic(system, &opts.eigen) {
+            return eigen::solve(system, &opts.eigen);
+        }
+        if symbolic.as_ref().is_none_or(|s| !s.serves(system)) {
+            *symbolic = None;
+            *symbolic = Some(eigen::Symbolic::new(system)?);
+            counters.symbolic += 1;
+        }
+        counters.numeric_factor += 1;
+        eigen::solve_with(system, &opts.eigen, symbolic.as_ref())
+    };
+    let mut analysis = ModalAnalysis::from_elements_with(&model, &elems, &opts, timing, solve)
+        .map_err(|e| ProjectError::Analysis(e.to_string()))?;
+    // The warnings in the order of `crate::modes::analyse`.
+    let mut warnings = model.warnings.clone();
+    warnings.extend((0..model.elements.len()).flat_map(|e| crate::element::element_warnings(&model, e)));
+    warnings.append(&mut analysis.warnings);
+    analysis.warnings = warnings;
+    Ok(analysis)
+}
+
 /// Modes stage (from cached eigenpairs): assembly and participation around given modes.
 pub fn analysis_from_modes(
     project: &Project,
     model: &Model,
     modes: ModeSet,
 ) -> Result<ModalAnalysis, ProjectError> {
-    use rayon::prelude::*;
     let model = with_mass(project, model);
     let t0 = Instant::now();
-    let elems = (0..model.elements.len())
-        .into_par_iter()
-        .map(|e| crate::element::element_matrices(&model, e))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| ProjectError::Input(e.to_string()))?;
+    let elems = all_element_matrices(&model)?;
     let (topology, mut warnings) =
         Topology::new(&model, &elems).map_err(|e| ProjectError::Input(e.to_string()))?;
     let system = topology.assemble_values(&elems).map_err(|e| ProjectError::Input(e.to_string()))?;
@@ -629,6 +682,137 @@ fn peaks(rows: &[[f64; 6]]) -> [f64; 6] {
     std::array::from_fn(|k| rows.iter().map(|r| r[k]).fold(0.0, f64::max))
 }
 
+/// The wave spectrum of a sea state.
+pub fn sea_spectrum(sea: &super::file::SeaSpec) -> Result<WaveSpectrum, crate::excitation::ExcitationError> {
+    match sea.spectrum {
+        SpectrumName::Jonswap => WaveSpectrum::jonswap(sea.hs, sea.tp, sea.gamma),
+        SpectrumName::Pm => WaveSpectrum::pierson_moskowitz(sea.hs, sea.tp),
+        SpectrumName::Torsethaugen => WaveSpectrum::torsethaugen(sea.hs, sea.tp),
+    }
+}
+
+/// The vessel of a sea case: its RAO table (from `files`, the case's file texts) or its
+/// parametric description.
+pub fn case_vessel(
+    project: &Project,
+    case: &CaseSpec,
+    files: &[(PathBuf, String)],
+) -> Result<Vessel, ProjectError> {
+    let case_err = |e: &dyn std::fmt::Display| {
+        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    };
+    let CaseKind::Sea { vessel, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
+    match vessel {
+        VesselSpec::Rao(_) => {
+            let (name, t) = files.first().ok_or_else(|| case_err(&"RAO file not read"))?;
+            Ok(Vessel::Table(
+                RaoTable::parse(&show(name), t).map_err(|e| ProjectError::Input(e.to_string()))?,
+            ))
+        }
+        VesselSpec::Parametric(p) => {
+            let roll = match (p.gm_m, p.roll_period_s) {
+                (Some(gm), _) => RollSpec::Gm(gm),
+                (None, Some(t)) => RollSpec::PeriodS(t),
+                (None, None) => return Err(case_err(&"vessel: give gm_m or roll_period_s")),
+            };
+            let v = ParametricVessel::new(
+                p.length_m,
+                p.beam_m,
+                p.draught_m,
+                p.block_coefficient,
+                roll,
+                p.roll_damping,
+            )
+            .map_err(|e| case_err(&format!("vessel: {e}")))?;
+            Ok(Vessel::Parametric(v))
+        }
+    }
+}
+
+/// The deck request of a sea case (heading, speed, crane position); `None` for other kinds.
+pub fn sea_request(case: &CaseSpec) -> Option<DeckRequest> {
+    let CaseKind::Sea { crane_position_m, heading_deg, speed_kn, .. } = &case.kind else { return None };
+    Some(DeckRequest {
+        heading_rad: heading_deg.to_radians(),
+        speed_m_s: speed_kn * super::file::KNOT_M_S,
+        point_m: *crane_position_m,
+        spreading: None,
+    })
+}
+
+/// A deck kernel with its direction weight.
+pub type WeightedKernel = (DeckKernel, f64);
+
+/// The deck kernel of a sea case (one long-crested direction, weight 1) on the wave range of
+/// `spectrum` and `vessel`, and that range; the request is checked as `deck_psd` checks it.
+pub fn sea_kernel(
+    project: &Project,
+    case: &CaseSpec,
+    spectrum: &WaveSpectrum,
+    vessel: &Vessel,
+    request: &DeckRequest,
+) -> Result<(WeightedKernel, (f64, f64)), ProjectError> {
+    let case_err = |e: &dyn std::fmt::Display| {
+        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    };
+    if !(request.speed_m_s.is_finite() && request.speed_m_s >= 0.0) {
+        return Err(case_err(&format!("ship speed must be finite and ≥ 0 (got {})", request.speed_m_s)));
+    }
+    if !request.heading_rad.is_finite() || request.point_m.iter().any(|p| !p.is_finite()) {
+        return Err(case_err(&"heading and deck point must be finite"));
+    }
+    let options = DeckOptions::default();
+    let range = wave_range(spectrum, vessel, &options).map_err(|e| case_err(&e))?;
+    let kernel = DeckKernel::new(
+        vessel,
+        request.heading_rad,
+        request.speed_m_s,
+        request.point_m,
+        range,
+        options.n_wave,
+    )
+    .map_err(|e| case_err(&e))?;
+    Ok(((kernel, 1.0), range))
+}
+
+/// The deck PSD of a sea case on deck kernels built for its request and wave range (shared by
+/// the points of a sweep with the same heading, speed and range), with the case's warnings:
+/// the parametric vessel's validity and the wave variance outside the RAO range.
+pub fn sea_deck_psd(
+    project: &Project,
+    case: &CaseSpec,
+    spectrum: &WaveSpectrum,
+    vessel: &Vessel,
+    request: &DeckRequest,
+    kernels: &[(DeckKernel, f64)],
+    range: (f64, f64),
+) -> Result<(DeckPsd, crate::excitation::deck::DeckReport, Vec<String>), ProjectError> {
+    let case_err = |e: &dyn std::fmt::Display| {
+        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    };
+    let CaseKind::Sea { sea, heading_deg, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
+    let mut warnings = Vec::new();
+    if let Vessel::Parametric(v) = vessel {
+        warnings.extend(
+            v.validity_warnings(request.speed_m_s)
+                .into_iter()
+                .chain(v.wave_validity_warning(sea.tp, heading_deg.to_radians()))
+                .map(|w| format!("parametric vessel outside its validity range: {w}")),
+        );
+    }
+    let (psd, report) = deck_psd_from_kernels(spectrum, kernels, range, request, &DeckOptions::default())
+        .map_err(|e| case_err(&e))?;
+    if report.wave_variance_fraction < 0.99 {
+        warnings.push(format!(
+            "the vessel's RAO range {:.3}–{:.3} rad/s holds only {:.1} % of the wave variance",
+            report.omega_wave_range.0,
+            report.omega_wave_range.1,
+            100.0 * report.wave_variance_fraction
+        ));
+    }
+    Ok((psd, report, warnings))
+}
+
 /// Excitation stage: the case's base excitation from its specification and file texts.
 pub fn excitation_stage(
     project: &Project,
@@ -655,59 +839,14 @@ pub fn excitation_stage(
             }
         };
     match &case.kind {
-        CaseKind::Sea { sea, vessel, crane_position_m, heading_deg, speed_kn, duration_h } => {
-            let spectrum = match sea.spectrum {
-                SpectrumName::Jonswap => WaveSpectrum::jonswap(sea.hs, sea.tp, sea.gamma),
-                SpectrumName::Pm => WaveSpectrum::pierson_moskowitz(sea.hs, sea.tp),
-                SpectrumName::Torsethaugen => WaveSpectrum::torsethaugen(sea.hs, sea.tp),
-            }
-            .map_err(|e| case_err(&e))?;
-            let speed_m_s = speed_kn * super::file::KNOT_M_S;
-            let vessel = match vessel {
-                VesselSpec::Rao(_) => {
-                    let (name, t) = text().ok_or_else(|| case_err(&"RAO file not read"))?;
-                    Vessel::Table(RaoTable::parse(&name, t).map_err(|e| input(&e))?)
-                }
-                VesselSpec::Parametric(p) => {
-                    let roll = match (p.gm_m, p.roll_period_s) {
-                        (Some(gm), _) => RollSpec::Gm(gm),
-                        (None, Some(t)) => RollSpec::PeriodS(t),
-                        (None, None) => return Err(case_err(&"vessel: give gm_m or roll_period_s")),
-                    };
-                    let v = ParametricVessel::new(
-                        p.length_m,
-                        p.beam_m,
-                        p.draught_m,
-                        p.block_coefficient,
-                        roll,
-                        p.roll_damping,
-                    )
-                    .map_err(|e| case_err(&format!("vessel: {e}")))?;
-                    warnings.extend(
-                        v.validity_warnings(speed_m_s)
-                            .into_iter()
-                            .chain(v.wave_validity_warning(sea.tp, heading_deg.to_radians()))
-                            .map(|w| format!("parametric vessel outside its validity range: {w}")),
-                    );
-                    Vessel::Parametric(v)
-                }
-            };
-            let request = DeckRequest {
-                heading_rad: heading_deg.to_radians(),
-                speed_m_s,
-                point_m: *crane_position_m,
-                spreading: None,
-            };
-            let (psd, report) =
-                deck_psd(&spectrum, &vessel, &request, &DeckOptions::default()).map_err(|e| case_err(&e))?;
-            if report.wave_variance_fraction < 0.99 {
-                warnings.push(format!(
-                    "the vessel's RAO range {:.3}–{:.3} rad/s holds only {:.1} % of the wave variance",
-                    report.omega_wave_range.0,
-                    report.omega_wave_range.1,
-                    100.0 * report.wave_variance_fraction
-                ));
-            }
+        CaseKind::Sea { sea, duration_h, .. } => {
+            let spectrum = sea_spectrum(sea).map_err(|e| case_err(&e))?;
+            let vessel = case_vessel(project, case, files)?;
+            let request = sea_request(case).ok_or_else(|| case_err(&"not a sea case"))?;
+            let (kernel, range) = sea_kernel(project, case, &spectrum, &vessel, &request)?;
+            let (psd, report, w) =
+                sea_deck_psd(project, case, &spectrum, &vessel, &request, &[kernel], range)?;
+            warnings.extend(w);
             let range = (psd.omega[0], psd.omega[psd.omega.len() - 1]);
             Ok(ExcitationResult {
                 excitation: Excitation::Psd(psd),
@@ -843,6 +982,76 @@ const PSD_NO_RSM: &str = "PSD case: the response-spectrum method needs an amplit
                           Davenport extremes are the results here";
 const RSM_NO_PSD: &str = "response-spectrum case: no PSD, so no σ, ν₀⁺ or Davenport extremes";
 
+/// What a PSD evaluation computes besides σ, ν₀⁺ and the Davenport extremes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PsdPoint {
+    /// Refine the integration grid once and warn when a modal variance changes by more than
+    /// the tolerance (`PsdOptions::check_convergence`).
+    pub check_convergence: bool,
+    /// Each output's overlap with the excitation (per output; the structure's overlap is
+    /// always computed).
+    pub output_overlaps: bool,
+}
+
+impl PsdPoint {
+    /// A `[[case]]`: everything.
+    pub const CASE: Self = Self { check_convergence: true, output_overlaps: true };
+}
+
+/// The PSD results of every output of `basis` under the deck PSD `deck`: the output reports,
+/// the structure/excitation overlap and warnings (grid convergence).
+pub fn psd_outputs(
+    project: &Project,
+    basis: &ModalBasis,
+    xi: &[f64],
+    deck: &DeckPsd,
+    duration_s: f64,
+    what: PsdPoint,
+) -> Result<(Vec<OutputReport>, Stat, Vec<String>), crate::response::ResponseError> {
+    let mut warnings = Vec::new();
+    let opts = PsdOptions {
+        grid: GridOptions { coverage: project.coverage, ..GridOptions::default() },
+        check_convergence: what.check_convergence,
+        ..PsdOptions::default()
+    };
+    let engine = PsdEngine::new(basis, deck, xi, &opts)?;
+    if let Some(c) = &engine.convergence {
+        if !c.converged {
+            warnings.push(format!(
+                "PSD grid not converged: mode {} changes by {:.2e} on refinement (tolerance {:.0e})",
+                c.worst_mode, c.max_rel_change, c.tol
+            ));
+        }
+    }
+    let total = overlap::structure_overlap(basis, xi, deck, None)?.total_percent;
+    let overlaps = if what.output_overlaps {
+        let grid = overlap::overlap_grid(basis, xi, deck)?;
+        overlap::output_overlaps(basis, xi, &basis.outputs, deck, &grid, None)?
+    } else {
+        vec![Stat::na("not computed for sweep points"); basis.outputs.len()]
+    };
+    let mut outs = Vec::with_capacity(basis.outputs.len());
+    for (o, ov) in basis.outputs.iter().zip(overlaps) {
+        let r = summarize(&engine, o, duration_s, MaxOf::AbsY, None, ov)?;
+        outs.push(OutputReport {
+            name: r.name,
+            unit: r.unit,
+            rms: Stat::finite_or(r.rms, "non-finite σ"),
+            mean: Stat::finite_or(r.mean, "non-finite mean"),
+            nu0_hz: r.nu0_hz,
+            davenport: DavenportReport {
+                max_of: r.davenport.max_of,
+                peak_factor: r.davenport.peak_factor,
+                peak_factor_std: r.davenport.peak_factor_std,
+                expected_max: r.davenport.expected_max,
+            },
+            rsm: RsmReport::NotApplicable { not_applicable: PSD_NO_RSM.into() },
+            overlap_percent: r.overlap_percent,
+        });
+    }
+    Ok((outs, total, warnings))
+}
+
 /// Response stage: results of one case from the basis, damping and excitation. The
 /// critical-outputs ranking here has no limits (a warning says so when the project gives
 /// some): [`Pipeline::run`] uses [`response_stage_with_limits`].
@@ -852,22 +1061,42 @@ pub fn response_stage(
     basis: &ModalBasis,
     exc: &ExcitationResult,
 ) -> Result<CaseResult, ProjectError> {
-    let mut r = response_stage_with_limits(project, case, basis, exc, &[])?;
+    let xi = damping_ratios(project, basis)?;
+    let mut r = response_stage_with_limits(project, case, basis, exc, &[], &xi)?;
     if project.outputs.iter().any(|o| o.limit.is_some()) {
         r.warnings.push("critical outputs ranked without the [[output]] limits".into());
     }
     Ok(r)
 }
 
+/// The damping ratio of each mode of `basis` under the project's `[damping]` (computed once
+/// per run: the response of every case, the sweeps and [`Artefacts::xi`] share it).
+pub fn damping_ratios(project: &Project, basis: &ModalBasis) -> Result<Vec<f64>, ProjectError> {
+    project
+        .damping
+        .ratios(&basis.omega)
+        .map_err(|e| ProjectError::Analysis(format!("{}: [damping]: {e}", project.file.display())))
+}
+
 /// [`response_stage`] with the limit of each basis output (from [`basis_stage_with_limits`];
-/// an empty slice means no limits).
+/// an empty slice means no limits) and the damping ratios `xi` of the basis's modes (from
+/// [`damping_ratios`]).
 pub fn response_stage_with_limits(
     project: &Project,
     case: &CaseSpec,
     basis: &ModalBasis,
     exc: &ExcitationResult,
     limits: &[Option<f64>],
+    xi: &[f64],
 ) -> Result<CaseResult, ProjectError> {
+    if xi.len() != basis.len() {
+        return Err(ProjectError::Analysis(format!(
+            "case \"{}\": {} damping ratios for {} modes",
+            case.name,
+            xi.len(),
+            basis.len()
+        )));
+    }
     if !limits.is_empty() && limits.len() != basis.outputs.len() {
         return Err(ProjectError::Analysis(format!(
             "case \"{}\": {} output limits for {} outputs",
@@ -877,11 +1106,10 @@ pub fn response_stage_with_limits(
         )));
     }
     let analysis = |e: &dyn std::fmt::Display| ProjectError::Analysis(format!("case \"{}\": {e}", case.name));
-    let xi = project.damping.ratios(&basis.omega).map_err(|e| analysis(&e))?;
     let modes = basis
         .omega
         .iter()
-        .zip(&xi)
+        .zip(xi)
         .enumerate()
         .map(|(i, (w, x))| ModeReport { mode: i + 1, f_hz: w / (2.0 * std::f64::consts::PI), xi: *x })
         .collect();
@@ -889,44 +1117,10 @@ pub fn response_stage_with_limits(
     let coverage = project.coverage;
     let (outputs, overlap_percent) = match &exc.excitation {
         Excitation::Psd(deck) => {
-            let opts = PsdOptions {
-                grid: GridOptions { coverage, ..GridOptions::default() },
-                ..PsdOptions::default()
-            };
-            let engine = PsdEngine::new(basis, deck, &xi, &opts).map_err(|e| analysis(&e))?;
-            if let Some(c) = &engine.convergence {
-                if !c.converged {
-                    warnings.push(format!(
-                        "PSD grid not converged: mode {} changes by {:.2e} on refinement (tolerance {:.0e})",
-                        c.worst_mode, c.max_rel_change, c.tol
-                    ));
-                }
-            }
             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
-            let grid = overlap::overlap_grid(basis, &xi, deck).map_err(|e| analysis(&e))?;
-            let total =
-                overlap::structure_overlap(basis, &xi, deck, None).map_err(|e| analysis(&e))?.total_percent;
-            let mut outs = Vec::new();
-            for o in &basis.outputs {
-                let ov =
-                    overlap::output_overlap(basis, &xi, o, deck, &grid, None).map_err(|e| analysis(&e))?;
-                let r = summarize(&engine, o, duration_s, MaxOf::AbsY, None, ov).map_err(|e| analysis(&e))?;
-                outs.push(OutputReport {
-                    name: r.name,
-                    unit: r.unit,
-                    rms: Stat::finite_or(r.rms, "non-finite σ"),
-                    mean: Stat::finite_or(r.mean, "non-finite mean"),
-                    nu0_hz: r.nu0_hz,
-                    davenport: DavenportReport {
-                        max_of: r.davenport.max_of,
-                        peak_factor: r.davenport.peak_factor,
-                        peak_factor_std: r.davenport.peak_factor_std,
-                        expected_max: r.davenport.expected_max,
-                    },
-                    rsm: RsmReport::NotApplicable { not_applicable: PSD_NO_RSM.into() },
-                    overlap_percent: r.overlap_percent,
-                });
-            }
+            let (outs, total, w) = psd_outputs(project, basis, xi, deck, duration_s, PsdPoint::CASE)
+                .map_err(|e| analysis(&e))?;
+            warnings.extend(w);
             (outs, total)
         }
         Excitation::Amplitude(_) | Excitation::Design(_) => {
@@ -938,13 +1132,13 @@ pub fn response_stage_with_limits(
             if let Excitation::Amplitude(a) = &exc.excitation {
                 warnings.extend(rsm::band_warning(basis, a));
             }
-            let maxima = rsm::modal_maxima(basis, &xi, spectrum, RsmVariant::Peak, coverage)
+            let maxima = rsm::modal_maxima(basis, xi, spectrum, RsmVariant::Peak, coverage)
                 .map_err(|e| analysis(&e))?;
             let na = || Stat::na(RSM_NO_PSD);
-            let rigid = rsm::rigid_term(basis, &xi, spectrum);
+            let rigid = rsm::rigid_term(basis, xi, spectrum);
             let mut outs = Vec::new();
             for o in &basis.outputs {
-                let r = rsm::combine_with_rigid(basis, &xi, &maxima, o, DirectionRule::Srss, Some(&rigid))
+                let r = rsm::combine_with_rigid(basis, xi, &maxima, o, DirectionRule::Srss, Some(&rigid))
                     .map_err(|e| analysis(&e))?;
                 for w in r.warnings {
                     let w = format!("{}: {w}", o.name);
@@ -1107,6 +1301,10 @@ pub struct Pipeline {
     excitation: HashMap<String, Arc<ExcitationResult>>,
     response: HashMap<String, Arc<CaseResult>>,
     sweeps: HashMap<String, Arc<SweepResult>>,
+    /// The symbolic factorisation of the last eigen solve, kept for the next solve on the same
+    /// sparsity pattern (`crate::eigen::Symbolic::serves`): a density edit re-assembles and
+    /// refactorises numerically, but does not analyse again. Memory only.
+    symbolic: Option<crate::eigen::Symbolic>,
     /// Stage run counts since creation.
     pub counters: StageCounters,
     /// Use the on-disk mode cache in `<project>/.deckspec/` (default true).
@@ -1254,6 +1452,7 @@ impl Pipeline {
         let (analysis, source) = match loaded.map(|modes| analysis_from_modes(project, model, modes)) {
             Some(Ok(a)) => {
                 self.counters.modes_loaded += 1;
+                self.counters.assembly += 1;
                 (a, ModesSource::DiskCache)
             }
             other => {
@@ -1263,7 +1462,7 @@ impl Pipeline {
                     notices.push(n);
                 }
                 self.say(&format!("solving {} modes", m.modes));
-                let a = modes_stage(project, model)?;
+                let a = modes_stage_reusing(project, model, &mut self.symbolic, &mut self.counters)?;
                 self.counters.modes_solved += 1;
                 if self.disk_cache {
                     if let Err(e) = cache::store(&dir, &key, &a.modes) {
@@ -1332,31 +1531,58 @@ impl Pipeline {
 
         let damping = json_bytes(&project.damping);
         let coverage = json_bytes(&project.coverage);
-        let mut results = Vec::new();
-        let mut used = Vec::new();
-        for (case, (exc_key, exc)) in cases.iter().zip(&excitations) {
-            cancel.check()?;
-            let key = hash_parts(&[
-                basis_key.as_bytes(),
-                exc_key.as_bytes(),
-                &damping,
-                &coverage,
-                case.name.as_bytes(),
-            ]);
-            let r = if let Some(r) = self.response.get(&key) {
-                Arc::clone(r)
-            } else {
-                self.say(&format!("response: case \"{}\"", case.name));
-                let t0 = Instant::now();
-                let r = Arc::new(response_stage_with_limits(project, case, &basis, exc, &limits)?);
-                t.response_s += t0.elapsed().as_secs_f64();
-                self.counters.response += 1;
-                self.response.insert(key.clone(), Arc::clone(&r));
-                r
-            };
-            used.push(key);
-            results.push(r);
+        // Once per run: every case, the sweeps and the artefacts use these ratios.
+        let xi = damping_ratios(project, &basis)?;
+        // The cases missing from the cache run in parallel (they are independent; the PSD
+        // engine's own parallel parts leave serial stretches, e.g. the grid sampling of the
+        // deck PSD, that a second case fills). Cancellation is checked before them.
+        let used: Vec<String> = cases
+            .iter()
+            .zip(&excitations)
+            .map(|(case, (exc_key, _))| {
+                hash_parts(&[
+                    basis_key.as_bytes(),
+                    exc_key.as_bytes(),
+                    &damping,
+                    &coverage,
+                    case.name.as_bytes(),
+                ])
+            })
+            .collect();
+        cancel.check()?;
+        let todo: Vec<usize> = (0..cases.len()).filter(|&i| !self.response.contains_key(&used[i])).collect();
+        for &i in &todo {
+            self.say(&format!("response: case \"{}\"", cases[i].name));
         }
+        let t0 = Instant::now();
+        let computed = {
+            use rayon::prelude::*;
+            todo.par_iter()
+                .map(|&i| {
+                    response_stage_with_limits(project, cases[i], &basis, &excitations[i].1, &limits, &xi)
+                        .map(|r| (i, Arc::new(r)))
+                })
+                .collect::<Vec<_>>()
+                .into_iter()
+                // The first failing case in the project's order, as a serial loop would report.
+                .collect::<Result<Vec<_>, ProjectError>>()?
+        };
+        if !todo.is_empty() {
+            t.response_s += t0.elapsed().as_secs_f64();
+        }
+        for (i, r) in computed {
+            self.counters.response += 1;
+            self.response.insert(used[i].clone(), r);
+        }
+        let results: Vec<Arc<CaseResult>> = used
+            .iter()
+            .map(|k| {
+                self.response
+                    .get(k)
+                    .map(Arc::clone)
+                    .ok_or_else(|| ProjectError::Analysis("response missing from the cache".into()))
+            })
+            .collect::<Result<_, _>>()?;
         // Sweeps over the run's cases: keyed by the basis, the sweep, the swept case's spec and
         // files, the scatter file, damping and coverage (a damping edit reruns them on the
         // same basis; a sea-state edit of another case does not).
@@ -1397,7 +1623,7 @@ impl Pipeline {
             } else {
                 self.say(&format!("sweep \"{}\" over case \"{}\"", spec.name, spec.case));
                 let t0 = Instant::now();
-                let r = Arc::new(sweep_stage(project, spec, swept, &files, scatter.as_ref(), &basis)?);
+                let r = Arc::new(sweep_stage(project, spec, swept, &files, scatter.as_ref(), &basis, &xi)?);
                 t.sweep_s += t0.elapsed().as_secs_f64();
                 self.counters.sweep += 1;
                 self.sweeps.insert(key.clone(), Arc::clone(&r));
@@ -1433,10 +1659,7 @@ impl Pipeline {
             counters: self.counters,
             sweeps,
             artefacts: Artefacts {
-                xi: project
-                    .damping
-                    .ratios(&basis.omega)
-                    .map_err(|e| RunStop::Failed(ProjectError::Analysis(e.to_string())))?,
+                xi,
                 model,
                 analysis,
                 basis,
