@@ -1,10 +1,10 @@
 //! `deckspec gen crane`: writes a parametric deck-crane model (`.inp`) from a preset, with
-//! the mesh density and the link style as options; prints the generator's mass account.
+//! the mesh density as options; prints the generator's mass account.
 
 use std::path::PathBuf;
 
 use anyhow::{Context, bail};
-use deckspec::generate::crane::{Crane, Links};
+use deckspec::generate::crane::{Crane, LinkRecord};
 
 /// Arguments of `deckspec gen`.
 #[derive(Debug, clap::Args)]
@@ -20,15 +20,6 @@ pub enum GenWhat {
     Crane(CraneArgs),
 }
 
-/// Link style of the slewing bearing and the pin lugs.
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-pub enum LinkArg {
-    /// `*RIGID BODY` sets.
-    Rigid,
-    /// Shared nodes at the bearing, stiff lug beams at the pins.
-    Shared,
-}
-
 /// Arguments of `deckspec gen crane`.
 #[derive(Debug, clap::Args)]
 pub struct CraneArgs {
@@ -41,9 +32,6 @@ pub struct CraneArgs {
     /// Target element length along the members (m); default from the preset.
     #[arg(long)]
     pub element_length: Option<f64>,
-    /// Link style; default from the preset.
-    #[arg(long, value_enum)]
-    pub links: Option<LinkArg>,
     /// Output file (default: standard output).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -61,25 +49,23 @@ pub fn run(args: &GenArgs) -> anyhow::Result<()> {
     if let Some(l) = a.element_length {
         crane.element_length = l;
     }
-    match a.links {
-        Some(LinkArg::Rigid) => crane.links = Links::Rigid,
-        Some(LinkArg::Shared) => crane.links = Links::SharedNodes,
-        None => {}
-    }
     let model = crane.build().map_err(anyhow::Error::msg)?;
     match &a.output {
         Some(p) => std::fs::write(p, &model.inp).with_context(|| format!("cannot write {}", p.display()))?,
         None => print!("{}", model.inp),
     }
+    let bodies = model.links.iter().filter(|l| matches!(l, LinkRecord::RigidBody { .. })).count();
     eprintln!(
-        "crane {}: {} nodes ({} fixed, ≤ {} free DOFs), {} shells, {} beams, {} cables",
+        "crane {}: {} nodes ({} fixed, ≤ {} free DOFs before the links), {} shells, {} beams, {} cables, \
+         {bodies} rigid bodies, {} pins",
         a.preset,
         model.nodes,
         model.fixed_nodes,
         model.dof_bound(),
         model.shells,
         model.beams,
-        model.cables
+        model.cables,
+        model.links.len() - bodies
     );
     for (name, m) in &model.mass.items {
         eprintln!("  {name:<20} {m:>12.1} kg");

@@ -1,41 +1,48 @@
 //! A parametric ship deck crane (luffing-jib type, 25–40 t safe working load) as an `.inp`
-//! model: thin shells for the steelwork, beams for stiffeners, cylinders and lugs, pretensioned
-//! cables for the wire ropes, point masses for sheaves, machinery and the hook load.
+//! model: thin shells for the steelwork, beams for stiffeners and luffing cylinders,
+//! pretensioned cables for the wire ropes, point masses for sheaves, machinery and the hook
+//! load, and rigid links (`*RIGID BODY`, `*MPC` PIN) for the slewing bearing, the pins and
+//! the brackets.
 //!
 //! # What is modelled (dimensions of the presets, SI)
 //! - **Pedestal**: a cylinder of radius R = 1.5 m (Ø 3.0 m), 3.0 m high, wall 25 mm,
-//!   S4 facets (ring stiffeners 200 × 25 mm at mid-height, at the bearing and at the
-//!   cylinders' base in the beam variant); the bottom ring is welded to the deck: node set `DECK`, `ENCASTRE`.
-//! - **Slewing bearing** at the pedestal top (z = 3.0 m): the pedestal's top ring is the
-//!   slewing column's bottom ring. With `links = Rigid` that ring is a `*RIGID BODY` (the
-//!   bearing races and their flanges, much stiffer than the shells, keep it round and plane);
-//!   with `links = SharedNodes` the two shells simply share the ring's nodes.
+//!   S4 facets (in the beam variant, ring stiffeners 200 × 25 mm at mid-height and at the
+//!   cylinders' base in the column); the bottom ring is welded to the deck: node set `DECK`,
+//!   `ENCASTRE`.
+//! - **Slewing bearing** between the pedestal's top ring (z = 3.0 m) and the slewing column's
+//!   bottom ring 0.2 m above it (the slewing ring's height with its two flanges): both rings
+//!   are one `*RIGID BODY` (node set `BEARING`, REF NODE on the axis at mid-height). The
+//!   races and flanges are much stiffer than the shells and keep the rings round and plane;
+//!   the slewing drive's pinion locks the slewing rotation, so the bearing transmits all six
+//!   components.
 //! - **Slewing column** (crane house): the same radius, 3.5 m high, wall 20 mm, closed by a
 //!   25 mm top plate meshed as an O-grid (a square of m × m quads in the middle, four
 //!   transfinite patches out to the circle).
 //! - **King post**: a square box tube (side 2a = R, i.e. 1.5 m; 6.0 m high; walls 16 mm;
-//!   20 mm cap plate and a 16 mm bulkhead at the pin level) standing on the O-grid's inner square, so its walls share the top
-//!   plate's nodes. It carries the luffing and hoist sheaves (1.0 t at the cap's centre).
+//!   20 mm cap plate and a 16 mm bulkhead at the pin level) standing on the O-grid's inner
+//!   square, so its walls share the top plate's nodes. It carries the luffing and hoist
+//!   sheaves (1.0 t at the cap's centre).
 //! - **Jib**: a tapered box girder, 22 m long, luffed 40° above the horizontal (working radius
 //!   ≈ 18 m from the slewing axis), depth × width 1.2 × 1.4 m at the heel and 0.6 × 0.5 m at the
 //!   tip; flanges 12 mm, webs 8 mm; 8 mm diaphragms about every 2.75 m and 20 mm end plates;
 //!   tip sheave block 1.5 t at the tip plate's centre. Optional B31 flat-bar stiffeners
 //!   (150 × 15 mm) along two lines of each flange.
-//! - **Jib heel pins**: the jib's heel nodes on the side walls at mid-depth are joined to two lug
-//!   nodes 50 mm outboard on the pin axis by SPRING2 springs on ux, uy, uz
-//!   (k = 1e9 N/m): the jib rotates freely about the pin axis (the springs lie on it, so they
-//!   add no rotational stiffness about it). The lug nodes are held on the king post's front
-//!   wall either by a `*RIGID BODY` over a 3 × 3 patch of wall nodes (`links = Rigid`) or by
-//!   nine bracket beams each (Ø 200 × 10 mm pipes, `links = SharedNodes`) to that patch.
-//!   The cylinders' ends are held the same way, 0.2 m off the column wall and the jib's
-//!   bottom flange (at a diaphragm).
+//! - **Jib heel pins**: the jib's heel node on each side wall at mid-depth follows the
+//!   translations of a lug node 50 mm outboard on the pin axis (`*MPC` PIN: translations
+//!   equal, rotations free), so the jib hinges freely about the pin axis and the pair of pins
+//!   holds it in every other direction. Each lug node is the REF NODE of a `*RIGID BODY`
+//!   over a 3 × 3 patch of the king post's front wall nodes at the bulkhead level (the lug
+//!   plate and its doubler). The luffing cylinders' ends are held the same way, on rigid
+//!   3 × 3 patches of the column wall and of the jib's bottom flange corners (at a
+//!   diaphragm), 0.2 m off the shell; the cylinders' own clevis pins are not modelled (their
+//!   ends are fixed to the brackets).
 //! - **Luffing**: either two hydraulic cylinders (B31 pipes, Ø 320 × 25 mm, barrel and rod
-//!   as one equivalent tube) from the column wall at z = 4.0 m to the jib's bottom flange at
-//!   35 % of its length, or two luffing wire ropes (each the equivalent of 8 falls of a 36 mm
-//!   rope: metallic area 6.2e-3 m², E = 100 GPa, 8 T3D2 cables each of a `*NO COMPRESSION`
-//!   material) from the king post's top front corners to the jib tip's top corners.
-//!   The ropes' pretension is the static one: the moment of the jib's own weight, its
-//!   stiffeners, the tip sheave and the hook load about the pin axis divided by the ropes'
+//!   as one equivalent tube) from the column wall 1 m above the bearing to the jib's bottom
+//!   flange corners at 35 % of its length, or two luffing wire ropes (each the equivalent of
+//!   8 falls of a 36 mm rope: metallic area 6.2e-3 m², E = 100 GPa, 8 T3D2 cables each of a
+//!   `*NO COMPRESSION` material) from the king post's top front corners to the jib tip's top
+//!   corners. The ropes' pretension is the static one: the moment of the jib's own weight,
+//!   its stiffeners, the tip sheave and the hook load about the pin axis divided by the ropes'
 //!   lever arm (rope self-weight and the jib's axial compression are neglected).
 //! - **Hook load**: a point mass (kg, the load with its hook block) either lumped at the tip
 //!   plate's centre (hoisted to the sheave) or hanging on a hoist rope (4 T3D2 cable elements,
@@ -43,25 +50,21 @@
 //! - **Machinery** (winches, drives, slewing gear): 6 t spread evenly over the top plate's
 //!   nodes in the ring next to the column wall on the rear half (x < −0.5 R).
 //! - Steel: E = 210 GPa, ν = 0.3, ρ = 7850 kg/m³; rope: E = 100 GPa, ν = 0.3, ρ = 8000 kg/m³
-//!   on the metallic area.
+//!   on the metallic area. The rigid links carry no mass.
 //!
 //! The generator keeps its own account of the mass it writes (shell areas × thickness × ρ,
 //! beam and cable lengths × section area × ρ, point masses): [`CraneModel::mass`]. The
-//! tests compare it with the reader's element masses.
+//! tests compare it with the reader's element masses. [`CraneModel::links`] lists the
+//! links it writes, for the tests of their kinematics.
+//!
+//! Node sets for outputs: `JIBTIP` (tip plate centre), `COLTOP` (the column's top ring, front),
+//! `KPTOP` (king post cap centre), `HOOKNODE` (the hook load), `DECK` (the welded ring),
+//! `DECKFRONT` and `DECKSUPPORTS` (four nodes of the deck ring: forward, port, aft, starboard).
 //!
 //! Axes: x forward along the jib's plane, y to port, z up from the deck; the slewing axis is
 //! the z axis.
 
 use std::fmt::Write as _;
-
-/// How the slewing bearing and the pin lugs are joined to the shells.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Links {
-    /// `*RIGID BODY` sets (needs a reader with rigid links).
-    Rigid,
-    /// Shared nodes at the bearing, stiff lug beams at the pins.
-    SharedNodes,
-}
 
 /// How the jib is luffed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -87,6 +90,8 @@ pub struct Crane {
     pub radius: f64,
     pub pedestal_height: f64,
     pub pedestal_wall: f64,
+    /// Height of the slewing bearing (a rigid link) between pedestal and column (m).
+    pub bearing_height: f64,
     pub column_height: f64,
     pub column_wall: f64,
     pub top_plate: f64,
@@ -114,7 +119,6 @@ pub struct Crane {
     pub tip_sheave: f64,
     pub king_post_sheave: f64,
     pub machinery: f64,
-    pub links: Links,
     /// Nodes around the column (multiple of 8).
     pub n_circ: usize,
     /// Target element length along members (m).
@@ -128,15 +132,8 @@ const RHO_STEEL: f64 = 7850.0;
 const E_ROPE: f64 = 1.0e11;
 const RHO_ROPE: f64 = 8000.0;
 const G: f64 = 9.80665;
-/// Pin springs (N/m): of the order of the shells' own nodal stiffness (E·t), so that they do not
-/// widen the spectrum of K/M (a 1e11 spring made the Lanczos residuals stall); ≈ 1 mm under 1 MN.
-const K_PIN: f64 = 1e9;
+/// The lug node lies this far outboard of the jib's heel node, on the pin axis (m).
 const LUG_OFFSET: f64 = 0.05;
-/// Bracket beams (fallback links): steel pipe Ø 200 × 10 mm.
-const BRACKET_R: f64 = 0.1;
-const BRACKET_T: f64 = 0.01;
-const BRACKET_AREA: f64 =
-    std::f64::consts::PI * (BRACKET_R * BRACKET_R - (BRACKET_R - BRACKET_T) * (BRACKET_R - BRACKET_T));
 
 impl Crane {
     /// B-570-like: shells + beams (stiffeners, hydraulic luffing cylinders, lugs), 30 t
@@ -146,6 +143,7 @@ impl Crane {
             radius: 1.5,
             pedestal_height: 3.0,
             pedestal_wall: 0.025,
+            bearing_height: 0.2,
             column_height: 3.5,
             column_wall: 0.020,
             top_plate: 0.025,
@@ -171,7 +169,6 @@ impl Crane {
             tip_sheave: 1500.0,
             king_post_sheave: 1000.0,
             machinery: 6000.0,
-            links: Links::SharedNodes,
             n_circ: 48,
             element_length: 0.35,
             title: "B-570-like deck crane: shells + beams, 30 t hook load at the tip".to_string(),
@@ -208,6 +205,7 @@ impl Crane {
             ("radius", self.radius),
             ("pedestal_height", self.pedestal_height),
             ("pedestal_wall", self.pedestal_wall),
+            ("bearing_height", self.bearing_height),
             ("column_height", self.column_height),
             ("column_wall", self.column_wall),
             ("top_plate", self.top_plate),
@@ -279,7 +277,9 @@ impl Crane {
     /// Generates the model.
     pub fn build(&self) -> Result<CraneModel, String> {
         self.validate()?;
-        Ok(Builder::new(self).run())
+        let model = Builder::new(self).run();
+        check_links(&model.links)?;
+        Ok(model)
     }
 }
 
@@ -318,6 +318,17 @@ pub struct CraneModel {
     /// Pretension of each luffing rope and of the hoist rope (N), if any.
     pub luffing_tension: Option<f64>,
     pub hoist_tension: Option<f64>,
+    /// The rigid links written, in the order of the file.
+    pub links: Vec<LinkRecord>,
+}
+
+/// A rigid link of the generated model (node ids as in the `.inp`, 1-based).
+#[derive(Debug, Clone, PartialEq)]
+pub enum LinkRecord {
+    /// `*RIGID BODY, NSET=name, REF NODE=reference`: the nodes move rigidly with the reference.
+    RigidBody { name: String, reference: usize, nodes: Vec<usize> },
+    /// `*MPC` PIN: the translations of `dependent` equal those of `master`; rotations free.
+    Pin { dependent: usize, master: usize },
 }
 
 impl CraneModel {
@@ -326,6 +337,34 @@ impl CraneModel {
     pub fn dof_bound(&self) -> usize {
         6 * (self.nodes - self.fixed_nodes)
     }
+}
+
+/// The reader's rules for links (`assembly::constraints`): a node depends on at most one link,
+/// and a link's master depends on none. Dimensions that crowd the brackets together break
+/// them; say so here rather than in the reader.
+fn check_links(links: &[LinkRecord]) -> Result<(), String> {
+    let mut owner: std::collections::HashMap<usize, String> = std::collections::HashMap::new();
+    let mut masters = Vec::new();
+    for l in links {
+        let (name, master, dependents) = match l {
+            LinkRecord::RigidBody { name, reference, nodes } => (name.clone(), *reference, nodes.clone()),
+            LinkRecord::Pin { dependent, master } => (format!("pin {dependent}"), *master, vec![*dependent]),
+        };
+        masters.push((name.clone(), master));
+        for d in dependents {
+            if let Some(other) = owner.insert(d, name.clone()) {
+                return Err(format!(
+                    "crane: node {d} would belong to {other} and to {name}: the mesh is too coarse"
+                ));
+            }
+        }
+    }
+    for (name, m) in masters {
+        if let Some(other) = owner.get(&m) {
+            return Err(format!("crane: the master node {m} of {name} depends on {other}"));
+        }
+    }
+    Ok(())
 }
 
 type V3 = [f64; 3];
@@ -367,6 +406,7 @@ struct Builder<'a> {
     sections: String,
     extra: String,
     nsets: Vec<(String, Vec<usize>)>,
+    links: Vec<LinkRecord>,
     counts: (usize, usize, usize),
 }
 
@@ -382,6 +422,7 @@ impl<'a> Builder<'a> {
             sections: String::new(),
             extra: String::new(),
             nsets: Vec::new(),
+            links: Vec::new(),
             counts: (0, 0, 0),
         }
     }
@@ -444,6 +485,13 @@ impl<'a> Builder<'a> {
         }
     }
 
+    /// A `*RIGID BODY` over the node set `name` (written with the other sets) about `reference`.
+    fn rigid_body(&mut self, name: &str, reference: usize, nodes: Vec<usize>) {
+        let _ = writeln!(self.extra, "*RIGID BODY, NSET={name}, REF NODE={reference}");
+        self.nsets.push((name.to_string(), nodes.clone()));
+        self.links.push(LinkRecord::RigidBody { name: name.to_string(), reference, nodes });
+    }
+
     fn pin_x(&self) -> f64 {
         self.heel_point()[0]
     }
@@ -485,8 +533,13 @@ impl<'a> Builder<'a> {
         (e1, e2, e3)
     }
 
+    /// Height of the column's bottom ring, on top of the bearing.
+    fn z_column(&self) -> f64 {
+        self.c.pedestal_height + self.c.bearing_height
+    }
+
     fn z_top(&self) -> f64 {
-        self.c.pedestal_height + self.c.column_height
+        self.z_column() + self.c.column_height
     }
 
     /// Centre of the heel section, on the pin axis: in front of the king post by half the
@@ -588,19 +641,25 @@ impl<'a> Builder<'a> {
             rings.push(ring(&mut self, z));
         }
         let deck = rings[0].clone();
-        let bearing = rings[n_ped].clone();
         let g = self.group("S4", "PEDESTAL");
         self.tube(&rings, g, c.pedestal_wall, "pedestal shell", false);
         let ped_mid = rings[n_ped / 2].clone();
-        let mut col_rings = vec![bearing.clone()];
-        for k in 1..=n_col {
-            let z = c.pedestal_height + c.column_height * k as f64 / n_col as f64;
+        let z_col = self.z_column();
+        let mut col_rings = Vec::new();
+        for k in 0..=n_col {
+            let z = z_col + c.column_height * k as f64 / n_col as f64;
             col_rings.push(ring(&mut self, z));
         }
         let g = self.group("S4", "COLUMN");
         self.tube(&col_rings, g, c.column_wall, "column shell", false);
-        // The luffing cylinders' base level (1 m above the bearing), where a ring stiffener sits.
-        let lev_cyl = (((1.0 / c.column_height) * n_col as f64).round() as usize).clamp(1, n_col - 1);
+        // Slewing bearing: the pedestal's top ring and the column's bottom ring, one rigid body.
+        let mut bearing = rings[n_ped].clone();
+        bearing.extend_from_slice(&col_rings[0]);
+        let centre = self.node([0.0, 0.0, c.pedestal_height + 0.5 * c.bearing_height]);
+        self.rigid_body("BEARING", centre, bearing);
+        // The luffing cylinders' base level (1 m above the bearing), where a ring stiffener sits;
+        // at least two rings above the bearing, so that its bracket patch stays off the bearing.
+        let lev_cyl = (((1.0 / c.column_height) * n_col as f64).round() as usize).clamp(2, n_col - 2);
         let col_mid = col_rings[lev_cyl].clone();
         let top_ring = col_rings[n_col].clone();
         let z_top = self.z_top();
@@ -757,7 +816,7 @@ impl<'a> Builder<'a> {
             }
             let g = self.group("B31", "RINGSTIFF");
             let ra = 0.2 * 0.025;
-            for rg in [&ped_mid, &bearing, &col_mid] {
+            for rg in [&ped_mid, &col_mid] {
                 for j in 0..n {
                     self.beam(g, rg[j], rg[(j + 1) % n], ra, "ring stiffeners", false);
                 }
@@ -776,15 +835,13 @@ impl<'a> Builder<'a> {
         let k_right = mw + mh / 2;
         let k_left = 2 * mw + mh + mh / 2;
         let mut lug_patches = Vec::new();
+        let mut pins = Vec::new();
         for (k, side) in [(k_right, 1.0), (k_left, -1.0)] {
             let jn = sections[0][k];
             let pj = self.p(jn);
             let lug = self.node([pj[0], pj[1] + side * LUG_OFFSET, pj[2]]);
             let pl = self.p(lug);
-            let g = self.group("SPRING2", "PINS");
-            for _ in 0..3 {
-                self.elem(g, vec![jn, lug]);
-            }
+            pins.push((jn, lug));
             // King post front wall (square side 1: indices m..=2m), nearest column index and level.
             let jy = (0..=m).min_by(|&x, &y| {
                 let dy = |q: usize| (self.square_point(m + q)[1] - pl[1]).abs();
@@ -800,41 +857,17 @@ impl<'a> Builder<'a> {
             }
             lug_patches.push((lug, patch));
         }
-        // The springs need one *SPRING per DOF: separate element sets per DOF.
-        let pins = self.groups.iter().position(|g| g.elset == "PINS").unwrap_or(0);
-        let rows = std::mem::take(&mut self.groups[pins].rows);
-        self.groups.remove(pins);
-        for (d, name) in ["PINX", "PINY", "PINZ"].iter().enumerate() {
-            let g = self.group("SPRING2", name);
-            for (i, row) in rows.iter().enumerate() {
-                if i % 3 == d {
-                    self.groups[g].rows.push(row.clone());
-                }
-            }
-            let _ = writeln!(self.sections, "*SPRING, ELSET={name}\n{}, {}\n{K_PIN:e}", d + 1, d + 1);
+        for (i, (lug, patch)) in lug_patches.into_iter().enumerate() {
+            self.rigid_body(&format!("LUGPATCH{}", i + 1), lug, patch);
         }
-        match c.links {
-            Links::SharedNodes => {
-                let g = self.group("B31", "BRACKETS");
-                for (lug, patch) in &lug_patches {
-                    for &w in patch {
-                        self.beam(g, *lug, w, BRACKET_AREA, "pin and cylinder brackets", false);
-                    }
-                }
-            }
-            Links::Rigid => {
-                let centre = self.node([0.0, 0.0, c.pedestal_height]);
-                self.nsets.push(("BEARING".to_string(), bearing.clone()));
-                let _ = writeln!(self.extra, "*RIGID BODY, NSET=BEARING, REF NODE={centre}");
-                for (i, (lug, patch)) in lug_patches.iter().enumerate() {
-                    let name = format!("LUGPATCH{}", i + 1);
-                    self.nsets.push((name.clone(), patch.clone()));
-                    let _ = writeln!(self.extra, "*RIGID BODY, NSET={name}, REF NODE={lug}");
-                }
-            }
+        // The pins: each heel node's translations follow its lug node's.
+        self.extra.push_str("*MPC\n");
+        for (heel, lug) in pins {
+            let _ = writeln!(self.extra, "PIN, {heel}, {lug}");
+            self.links.push(LinkRecord::Pin { dependent: heel, master: lug });
         }
 
-        let mut bracket_patches: Vec<(usize, Vec<usize>, bool)> = Vec::new();
+        let mut bracket_patches: Vec<(usize, Vec<usize>)> = Vec::new();
         // Hook load and hoist rope.
         let mut hoist_tension = None;
         let mut cables: Vec<(String, f64, f64)> = Vec::new();
@@ -871,7 +904,9 @@ impl<'a> Builder<'a> {
                 let i = dia_sections.iter().copied().min_by_key(|&d| d.abs_diff(want)).unwrap_or(want);
                 let area = std::f64::consts::PI * (radius * radius - (radius - wall) * (radius - wall));
                 let g = self.group("B31", "CYLINDERS");
-                for k in [1usize, mw - 1] {
+                // At the bottom flange's two corners (the web–flange junctions, where the lugs
+                // are welded): there the two 3 × 3 bracket patches do not share a node.
+                for k in [0usize, mw] {
                     let flange = sections[i][k];
                     let pf = self.p(flange);
                     let top = self.node(sub(pf, scale(e3, 0.2)));
@@ -889,8 +924,8 @@ impl<'a> Builder<'a> {
                     let base = self.node(add(pw, scale(radial, 0.2)));
                     let mut top_patch = Vec::new();
                     for ii in [i - 1, i, i + 1] {
-                        for kk in [k - 1, k, k + 1] {
-                            top_patch.push(sections[ii][kk]);
+                        for kk in [k + np - 1, k, k + 1] {
+                            top_patch.push(sections[ii][kk % np]);
                         }
                     }
                     let mut base_patch = Vec::new();
@@ -899,8 +934,8 @@ impl<'a> Builder<'a> {
                             base_patch.push(col_rings[l][jj % n]);
                         }
                     }
-                    bracket_patches.push((top, top_patch, true));
-                    bracket_patches.push((base, base_patch, false));
+                    bracket_patches.push((top, top_patch));
+                    bracket_patches.push((base, base_patch));
                     let (pb, ptop) = (self.p(base), self.p(top));
                     let ne = 4;
                     let mut prev = base;
@@ -951,27 +986,9 @@ impl<'a> Builder<'a> {
             }
         }
 
-        // Cylinder brackets: stiff beams (fallback) or rigid bodies over 3 × 3 shell nodes.
-        for (q, (end, patch, on_jib)) in bracket_patches.iter().enumerate() {
-            match c.links {
-                Links::SharedNodes => {
-                    let g = self.group("B31", "BRACKETS");
-                    for &w in patch {
-                        self.beam(g, *end, w, BRACKET_AREA, "pin and cylinder brackets", *on_jib);
-                    }
-                }
-                Links::Rigid => {
-                    let name = format!("CYLPATCH{}", q + 1);
-                    self.nsets.push((name.clone(), patch.clone()));
-                    let _ = writeln!(self.extra, "*RIGID BODY, NSET={name}, REF NODE={end}");
-                }
-            }
-        }
-        if self.groups.iter().any(|g| g.elset == "BRACKETS") {
-            let _ = writeln!(
-                self.sections,
-                "*BEAM SECTION, ELSET=BRACKETS, MATERIAL=STEEL, SECTION=PIPE\n{BRACKET_R}, {BRACKET_T}\n0., 1., 0."
-            );
+        // Cylinder brackets: rigid bodies over 3 × 3 shell nodes.
+        for (q, (end, patch)) in bracket_patches.into_iter().enumerate() {
+            self.rigid_body(&format!("CYLPATCH{}", q + 1), end, patch);
         }
 
         // Sets for outputs.
@@ -982,6 +999,10 @@ impl<'a> Builder<'a> {
         self.nsets.push(("KPTOP".to_string(), vec![kp_centre]));
         self.nsets.push(("HOOKNODE".to_string(), vec![hook_node]));
         self.nsets.push(("DECKFRONT".to_string(), vec![deck[(3 * m / 2) % n]]));
+        // Forward, port, aft, starboard: angle(j) = 225° + 90° j / m.
+        let quarter: Vec<usize> =
+            [3 * m / 2, 5 * m / 2, 7 * m / 2, m / 2].iter().map(|&j| deck[j % n]).collect();
+        self.nsets.push(("DECKSUPPORTS".to_string(), quarter));
 
         // Text.
         let mut s = String::new();
@@ -1077,6 +1098,7 @@ impl<'a> Builder<'a> {
             mass: self.mass,
             luffing_tension,
             hoist_tension,
+            links: self.links,
         }
     }
 }
