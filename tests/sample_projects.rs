@@ -1,14 +1,18 @@
 //! The sample projects (`projects/b570-crane`, `projects/b577-crane`, `projects/tutorial-mast`):
 //! the committed crane models are what the generator writes, byte for byte; their meshes pass
 //! the quality checks without a warning; their element masses equal the generator's own
-//! account; their headline numbers (first frequencies, overlap %, an expected maximum) stay
-//! at the stored values.
+//! account; the slewing bearing, the pins and the brackets (rigid links) move rigidly in
+//! every solved mode and the model has no mechanism; their headline numbers (first
+//! frequencies, overlap %, an expected maximum) stay at the stored values.
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use deckspec::element::{element_matrices, element_warnings};
-use deckspec::generate::crane::Crane;
+use deckspec::generate::crane::{Crane, LinkRecord};
 use deckspec::input::read_inp;
+use deckspec::model::Dof;
+use deckspec::project::RunResult;
 
 fn project_dir(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("projects").join(name)
@@ -66,17 +70,118 @@ fn b577_model_regenerates_has_a_clean_mesh_and_its_mass() {
     assert_mesh_and_mass(&c, "b577-crane");
 }
 
-/// Runs a sample project (no disk cache) and checks its headline numbers against the values
-/// stored when the projects were generated (release build, 2026-12-16). Tolerances: the
+/// The rigid links of the generator, checked on the solved modes (the `.inp` the run read is
+/// the generator's output, by the regeneration test):
+/// - no mechanism: no rigid-body mode (the Sturm check of the solve counted the same modes);
+/// - every `*RIGID BODY`: for each pair of its nodes (REF NODE included) the relative
+///   displacement is orthogonal to their offset, (u_a − u_b)·(x_a − x_b) = 0, the defining
+///   property of an infinitesimal rigid motion, independent of the REF NODE; each node's
+///   motion is u_r + θ_r × d and its rotations are θ_r;
+/// - every PIN: the heel node's translations equal its lug's, while the jib turns about the
+///   pin axis relative to the lug in some mode (the hinge is free, not welded).
+///
+/// Tolerance: the dependent values are sums of two or three products of the free values, so
+/// they hold to rounding, ~1e-16 relative to the mode's largest translation u_max (times the
+/// body's size for the pair products); 1e-12 leaves room for the summation only.
+fn assert_links_move_rigidly(crane: &Crane, r: &RunResult, project: &str) {
+    let links = crane.build().expect("valid preset").links;
+    let model = &r.artefacts.model;
+    let an = &r.artefacts.analysis;
+    assert_eq!(an.modes.rigid, 0, "{project}: a mechanism (rigid-body mode) in the model");
+    assert!(an.frequency_hz(0) > 0.1, "{project}: f1 = {} Hz", an.frequency_hz(0));
+    let index: HashMap<u64, usize> = model.nodes.iter().enumerate().map(|(i, n)| (n.id.0, i)).collect();
+    let xyz = |id: usize| model.nodes[index[&(id as u64)]].xyz;
+    let (mut bodies, mut pins, mut hinge) = (0, 0, 0.0_f64);
+    for mode in 0..an.modes.len() {
+        let phi = an.modes.phi.col_as_slice(mode);
+        let value = |node: usize, dof: Dof| -> f64 {
+            an.topology.combination(node, dof).iter().map(|&(i, c)| c * phi[i]).sum()
+        };
+        let u = |id: usize| -> [f64; 6] { Dof::ALL.map(|d| value(index[&(id as u64)], d)) };
+        let u_max = (0..model.nodes.len())
+            .flat_map(|n| [Dof::Ux, Dof::Uy, Dof::Uz].map(|d| value(n, d).abs()))
+            .fold(0.0, f64::max);
+        let tol = 1e-12 * u_max;
+        for link in &links {
+            match link {
+                LinkRecord::RigidBody { name, reference, nodes } => {
+                    bodies += 1;
+                    let ur = u(*reference);
+                    let xr = xyz(*reference);
+                    let mut all: Vec<usize> = nodes.clone();
+                    all.push(*reference);
+                    let size = all
+                        .iter()
+                        .map(|&n| (0..3).map(|k| (xyz(n)[k] - xr[k]).powi(2)).sum::<f64>().sqrt())
+                        .fold(0.0, f64::max);
+                    for (ia, &a) in all.iter().enumerate() {
+                        let (ua, xa) = (u(a), xyz(a));
+                        for &b in &all[..ia] {
+                            let (ub, xb) = (u(b), xyz(b));
+                            let dot: f64 = (0..3).map(|k| (ua[k] - ub[k]) * (xa[k] - xb[k])).sum();
+                            assert!(
+                                dot.abs() <= tol * size,
+                                "{project} mode {}: {name}: nodes {a}, {b} stretch ({dot:e} m²)",
+                                mode + 1
+                            );
+                        }
+                        let d = [xa[0] - xr[0], xa[1] - xr[1], xa[2] - xr[2]];
+                        let th = [ur[3], ur[4], ur[5]];
+                        let rigid = [
+                            ur[0] + th[1] * d[2] - th[2] * d[1],
+                            ur[1] + th[2] * d[0] - th[0] * d[2],
+                            ur[2] + th[0] * d[1] - th[1] * d[0],
+                        ];
+                        for k in 0..3 {
+                            assert!(
+                                (ua[k] - rigid[k]).abs() <= tol && (ua[3 + k] - th[k]).abs() * size <= tol,
+                                "{project} mode {}: {name}: node {a} does not follow the body",
+                                mode + 1
+                            );
+                        }
+                    }
+                }
+                LinkRecord::Pin { dependent, master } => {
+                    pins += 1;
+                    let (ud, um) = (u(*dependent), u(*master));
+                    for k in 0..3 {
+                        assert!(
+                            (ud[k] - um[k]).abs() <= tol,
+                            "{project} mode {}: pin {dependent}–{master}: {} differs",
+                            mode + 1,
+                            ["ux", "uy", "uz"][k]
+                        );
+                    }
+                    // Hinge rotation about the pin axis (y) times the jib length, against u_max.
+                    hinge = hinge.max((ud[4] - um[4]).abs() * crane.jib_length / u_max);
+                }
+            }
+        }
+    }
+    assert!(bodies > 0 && pins == 2 * an.modes.len(), "{project}: {bodies} body checks, {pins} pin checks");
+    // The free hinge shows: some mode turns the jib about the pins by a fair share of its
+    // largest motion (rounding-level values would mean a welded joint).
+    assert!(hinge > 0.05, "{project}: the jib does not hinge about its pins ({hinge:e})");
+}
+
+/// The headline numbers of a run against the values stored from the committed models (rigid
+/// links; debug build, 2026-12-16; release gives the same to far below the tolerances). Tolerances: the
 /// frequencies come from modes converged to a relative residual ≤ 1e-10 (eigenvalue error
 /// ≈ residual²), so 1e-6 relative leaves room only for a real change of the model or solver;
 /// overlap % and Davenport E[max] are integrals on fixed grids of those modes, 1e-3 relative.
-fn assert_headline(project: &str, freqs_hz: [f64; 3], cases: &[(&str, f64, &str, f64)]) {
-    let dir = project_dir(project);
-    let p = deckspec::project::load(&dir).expect("sample project loads");
-    let mut pipeline = deckspec::project::Pipeline::new();
-    pipeline.disk_cache = false;
-    let r = pipeline.run(&p, None).expect("sample project runs");
+fn assert_headline(r: &RunResult, project: &str, freqs_hz: [f64; 3], cases: &[(&str, f64, &str, f64)]) {
+    // Printed (`--nocapture`) so that a deliberate model change can re-store the values.
+    let f: Vec<f64> = r.cases[0].modes.iter().take(3).map(|m| m.f_hz).collect();
+    eprintln!("{project}: f1..f3 = {f:?} Hz");
+    for (case, _, output, _) in cases {
+        let c = r.cases.iter().find(|c| c.name == *case).expect("case present");
+        let o = c.outputs.iter().find(|o| o.name == *output).expect("output present");
+        eprintln!(
+            "{project}: {case}: overlap {:?} %, E[max] {output} {:?}",
+            c.overlap_percent.value(),
+            o.davenport.expected_max.value()
+        );
+    }
     let close = |got: f64, want: f64, tol: f64, what: &str| {
         assert!((got - want).abs() <= tol * want.abs(), "{project}: {what}: {got} vs stored {want}");
     };
@@ -91,31 +196,82 @@ fn assert_headline(project: &str, freqs_hz: [f64; 3], cases: &[(&str, f64, &str,
     }
 }
 
+/// The project's sweeps (checked without running them: their 40 sea states take ≈ 15 s in a
+/// debug build): an Hs × Tp grid through the design sea state and a Tp × heading grid over
+/// Tp 1–2 s, about 40 points in all.
+fn assert_sweeps(project: &str, design_case: &str, short_case: &str) {
+    use deckspec::project::file::SweepGrid;
+    let p = deckspec::project::load(&project_dir(project)).expect("sample project loads");
+    assert_eq!(p.sweeps.len(), 2, "{project}: two [[sweep]] tables");
+    let mut points = 0;
+    for s in &p.sweeps {
+        match &s.grid {
+            SweepGrid::HsTp { hs_m, tp_s } => {
+                assert_eq!(s.case, design_case);
+                assert!(
+                    hs_m.contains(&4.0) && tp_s.contains(&9.0),
+                    "{project}: the design sea is on the grid"
+                );
+                points += hs_m.len() * tp_s.len();
+            }
+            SweepGrid::TpHeading { tp_s, heading_deg } => {
+                assert_eq!(s.case, short_case);
+                assert!(tp_s[0] <= 1.0 && tp_s[tp_s.len() - 1] >= 2.0, "{project}: Tp 1–2 s covered");
+                assert!(heading_deg.contains(&0.0) && heading_deg.contains(&180.0));
+                points += tp_s.len() * heading_deg.len();
+            }
+            SweepGrid::Scatter { .. } => panic!("{project}: no scatter sweep expected"),
+        }
+    }
+    assert!((30..=50).contains(&points), "{project}: {points} sweep points (keep `deckspec run` quick)");
+}
+
+/// Runs a sample project without its sweeps and without the disk cache.
+fn run_without_sweeps(project: &str) -> RunResult {
+    let mut p = deckspec::project::load(&project_dir(project)).expect("sample project loads");
+    p.sweeps.clear();
+    let mut pipeline = deckspec::project::Pipeline::new();
+    pipeline.disk_cache = false;
+    pipeline.run(&p, None).expect("sample project runs")
+}
+
 #[test]
-fn b570_headline_numbers() {
+fn b570_links_move_rigidly_and_headline_numbers() {
+    let r = run_without_sweeps("b570-crane");
+    assert_links_move_rigidly(&Crane::b570(), &r, "b570-crane");
     assert_headline(
+        &r,
         "b570-crane",
-        [0.39653955140131264, 0.7063940315444532, 3.4380065277303036],
+        [0.5638931005255539, 0.7306535855092738, 3.4944176142333654],
         &[
-            ("design sea, beam", 3.9213400149336177, "jib tip uz", 0.08528512072971442),
-            ("short-period sea, head, 12 kn", 19.33415563377209, "jib tip uz", 1.427603654278997e-05),
+            ("design sea, beam", 2.036855850524646, "jib tip uz", 0.07887423301773702),
+            ("short-period sea, head, 12 kn", 26.926768006888036, "jib tip uz", 1.431890660475185e-5),
         ],
     );
 }
 
 #[test]
-fn b577_headline_numbers() {
+fn b577_links_move_rigidly_and_headline_numbers() {
+    let r = run_without_sweeps("b577-crane");
+    assert_links_move_rigidly(&Crane::b577(), &r, "b577-crane");
     assert_headline(
+        &r,
         "b577-crane",
-        [0.21434051169187668, 0.223871353406821, 0.49096564589648556],
+        [0.21558060566720752, 0.22394800725210184, 0.4918440937528114],
         &[
-            ("design sea, beam", 12.319354226119854, "jib tip uz", 0.42343929769984384),
+            ("design sea, beam", 12.233467878419981, "jib tip uz", 0.42101732162780464),
             (
                 "short-period sea, bow quartering, 10 kn",
-                5.998213738150354,
+                5.936705305104517,
                 "jib tip uz",
-                3.0635282199142296e-05,
+                3.0510119745450745e-5,
             ),
         ],
     );
+}
+
+#[test]
+fn crane_sweeps_cover_the_design_and_short_period_seas() {
+    assert_sweeps("b570-crane", "design sea, beam", "short-period sea, head, 12 kn");
+    assert_sweeps("b577-crane", "design sea, beam", "short-period sea, bow quartering, 10 kn");
 }
