@@ -1,8 +1,9 @@
 //! Benchmark of the sample cranes (release): for `projects/b570-crane` and
 //! `projects/b577-crane`, the cold modal solve (parse, elements, assembly, factorisation,
-//! Lanczos, Sturm check; no mode cache) and the full project run with a warm mode cache
-//! (a fresh pipeline reopening the project: modes from `.deckspec/`, reassembly for the
-//! participation factors, every case's excitation and response). Medians of 3.
+//! Lanczos, Sturm check; no mode cache), the full project run with a warm mode cache (a
+//! fresh pipeline reopening the project: modes from `.deckspec/`, reassembly for the
+//! participation factors, every case's excitation and response) without the `[[sweep]]`s
+//! (medians of 3), and once with them (the sweep stage's time and its cost per sea state).
 //!
 //! Run: `cargo bench --bench cranes`.
 
@@ -52,13 +53,18 @@ fn main() -> anyhow::Result<()> {
         }
 
         // Full run: first one fills the cache, then reopen with a warm cache.
-        Pipeline::new().run(&project, None)?;
+        let without_sweeps = || -> anyhow::Result<deckspec::project::Project> {
+            let mut p = load(tmp.path())?;
+            p.sweeps.clear();
+            Ok(p)
+        };
+        Pipeline::new().run(&without_sweeps()?, None)?;
         let mut warm = Vec::new();
         let mut stages = None;
         for _ in 0..3 {
             let t = Instant::now();
             let mut p = Pipeline::new();
-            let r = p.run(&load(tmp.path())?, None)?;
+            let r = p.run(&without_sweeps()?, None)?;
             warm.push(t.elapsed().as_secs_f64());
             assert_eq!(p.counters.modes_loaded, 1, "the warm run must load the modes");
             stages = Some(r.timings);
@@ -75,6 +81,17 @@ fn main() -> anyhow::Result<()> {
                 s.response_s
             );
         }
+        let t = Instant::now();
+        let r = Pipeline::new().run(&load(tmp.path())?, None)?;
+        let total = t.elapsed().as_secs_f64();
+        let points: usize = r.sweeps.iter().map(|s| s.points).sum();
+        println!(
+            "{name}: full run with warm mode cache and its {} sweeps ({points} sea states): {total:.3} s, \
+             sweep stage {:.3} s ({:.3} s per sea state)",
+            r.sweeps.len(),
+            r.timings.sweep_s,
+            r.timings.sweep_s / points.max(1) as f64
+        );
     }
     Ok(())
 }

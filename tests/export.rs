@@ -1,7 +1,8 @@
 //! Report figures: every figure of the tutorial project renders to a PNG of the asked size
 //! that is not blank and has text in its title band; the shaded overlap region, the curves
-//! and the heat-map cells land where the plot description's own axes put them; the export
-//! binary works with HOME, XDG and fontconfig paths emptied (no system font is used).
+//! and the heat-map cells land where the plot description's own axes put them; the sweep
+//! maps draw the project's `[[sweep]]` results cell for cell; the export binary works with
+//! HOME, XDG and fontconfig paths emptied (no system font is used).
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -322,6 +323,129 @@ fn tutorial_copy() -> (tempfile::TempDir, PathBuf) {
     }
     let dir = tmp.path().to_path_buf();
     (tmp, dir)
+}
+
+/// Two small sweeps added to the tutorial copy: Hs × Tp over the design sea, Tp × heading
+/// over the short-period sea (10 sea states).
+const TUTORIAL_SWEEPS: &str = r#"
+[[sweep]]
+name = "Hs x Tp"
+case = "design sea, beam"
+hs = [2.0, 5.0]
+tp = [7.0, 9.0, 11.0]
+
+[[sweep]]
+name = "Tp x heading"
+case = "short-period sea, beam"
+tp = [1.5, 2.0]
+heading_deg = [90.0, 180.0]
+"#;
+
+fn tutorial_with_sweeps() -> (tempfile::TempDir, PathBuf) {
+    let (tmp, dir) = tutorial_copy();
+    let toml = dir.join("project.toml");
+    let text = std::fs::read_to_string(&toml).expect("read") + TUTORIAL_SWEEPS;
+    std::fs::write(&toml, text).expect("write");
+    (tmp, dir)
+}
+
+#[test]
+fn sweep_maps_draw_the_project_sweeps_cell_for_cell() {
+    let (_tmp, dir) = tutorial_with_sweeps();
+    let project = deckspec::project::load(&dir).expect("tutorial with sweeps loads");
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let run = p.run(&project, None).expect("runs");
+    assert_eq!(run.sweeps.len(), 2);
+    let cx = FigureContext { run: &run, coverage: CoveragePolicy::Zero, date: DATE.into() };
+    let maps = figures::sweep_figures(&cx);
+    let names: Vec<&str> = maps.iter().map(|(n, _)| n.as_str()).collect();
+    // Per sweep: the overlap, and the worst E[max] of each output and unit (lamp
+    // displacement, lamp acceleration, base in N and in N·m).
+    assert_eq!(maps.len(), 2 * (1 + run.sweeps[0].worst_expected_max.len()), "{names:?}");
+    for n in ["sweep-hs-x-tp-overlap", "sweep-tp-x-heading-overlap", "sweep-hs-x-tp-base-n-m"] {
+        assert!(names.contains(&n), "no {n} among {names:?}");
+    }
+    for sw in &run.sweeps {
+        let stem = format!("sweep-{}", figures::slug(&sw.name));
+        let matrices = std::iter::once((format!("{stem}-overlap"), &sw.overlap_percent)).chain(
+            sw.worst_expected_max.iter().map(|w| {
+                let several = sw.worst_expected_max.iter().filter(|o| o.name == w.name).count() > 1;
+                let name = if several {
+                    format!("{stem}-{}-{}", figures::slug(&w.name), figures::slug(&w.unit))
+                } else {
+                    format!("{stem}-{}", figures::slug(&w.name))
+                };
+                (name, &w.values)
+            }),
+        );
+        for (name, values) in matrices {
+            let fig = maps.iter().find(|(n, _)| *n == name).map(|(_, f)| f).expect("figure of the matrix");
+            let fig = fig.as_ref().unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(fig.kind, FigureKind::SweepMap);
+            assert_eq!(fig.case.as_deref(), Some(sw.case.as_str()));
+            let panel = &fig.panels[0];
+            // Tp on x in both kinds; the Tp × heading sweep (Tp along its rows) is transposed.
+            assert_eq!(panel.x.quantity, "peak period Tp", "{name}");
+            assert_eq!(panel.x.unit, "s");
+            let tp_rows = sw.rows.name == "tp_s";
+            assert_eq!(panel.y.quantity, if tp_rows { "wave heading" } else { "significant wave height Hs" });
+            let SeriesKind::Cells { cells } = &panel.series[0].kind else { panic!("{name}: no cells") };
+            assert_eq!(cells.len(), sw.points);
+            for (i, &r) in sw.rows.values.iter().enumerate() {
+                for (j, &c) in sw.columns.values.iter().enumerate() {
+                    let (x, y) = if tp_rows { (r, c) } else { (c, r) };
+                    let cell = cells
+                        .iter()
+                        .find(|k| k.x0 < x && x < k.x1 && k.y0 < y && y < k.y1)
+                        .unwrap_or_else(|| panic!("{name}: no cell at ({x}, {y})"));
+                    let want = values[i][j].expect("every point has a value");
+                    // The same number, moved only.
+                    assert_eq!(cell.z, want, "{name}: cell ({x}, {y})");
+                }
+            }
+            let SeriesKind::Points { points, .. } = &panel.series[1].kind else {
+                panic!("{name}: no design")
+            };
+            let (dr, dc) = (sw.design.row_value, sw.design.column_value);
+            assert_eq!(points[0], if tp_rows { [dr, dc] } else { [dc, dr] }, "{name}: design point");
+        }
+    }
+    let (img, _) = render(maps[0].1.as_ref().expect("overlap map"), &SMALL);
+    assert_eq!((img.width(), img.height()), (SMALL.width, SMALL.height));
+}
+
+#[test]
+fn export_sweep_writes_the_maps_or_says_why_not() {
+    let (_tmp, dir) = tutorial_with_sweeps();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_deckspec"))
+        .args(["export"])
+        .arg(&dir)
+        .args(["--sweep", "--size", "640x400", "--dpi", "60"])
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "export failed: {stderr}");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    for f in [
+        "sweep-hs-x-tp-overlap.png",
+        "sweep-tp-x-heading-overlap.png",
+        "sweep-tp-x-heading-lamp-displacement.png",
+    ] {
+        assert!(stdout.lines().any(|l| l.ends_with(f)), "{f} not written:\n{stdout}");
+    }
+    // Without sweeps in the project: said on stderr, the other figures still written.
+    let (_tmp2, plain) = tutorial_copy();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_deckspec"))
+        .args(["export"])
+        .arg(&plain)
+        .args(["--sweep", "--case", "short-period sea, beam", "--size", "640x400", "--dpi", "60"])
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "export failed: {stderr}");
+    assert!(stderr.contains("skipped sweep maps: the project has no [[sweep]] over case"), "{stderr}");
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("sweep-"));
 }
 
 #[test]

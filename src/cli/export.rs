@@ -6,13 +6,9 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use deckspec::export::{self, RenderOptions};
-use deckspec::plot::figures::{self, FigureContext, slug};
-use deckspec::plot::sweep::GridAxis;
-use deckspec::plot::{Figure, PlotError, SweepGrid};
-use deckspec::project::file::{CaseKind, CaseSpec};
-use deckspec::project::pipeline::{Excitation, RunResult, case_files, excitation_stage};
-use deckspec::project::{Pipeline, Project, ProjectError};
-use deckspec::response::overlap;
+use deckspec::plot::figures::{self, FigureContext};
+use deckspec::plot::{Figure, PlotError};
+use deckspec::project::{Pipeline, ProjectError};
 
 /// File format of `deckspec export`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -43,7 +39,8 @@ pub struct ExportArgs {
     /// Resolution (dots per inch): scales text and lines; stored in the PNG.
     #[arg(long, default_value_t = 150.0)]
     pub dpi: f64,
-    /// Also sweep each sea case over Tp × heading and map the overlap percentage.
+    /// Also run the project's `[[sweep]]` tables and map their overlap and worst expected
+    /// maxima (without it the sweeps are not run).
     #[arg(long)]
     pub sweep: bool,
     /// Add a seeded Monte Carlo check with this many records to the extreme-value figures.
@@ -61,10 +58,14 @@ pub fn run(args: &ExportArgs) -> ExitCode {
         }
     };
     let opts = RenderOptions { width, height, dpi: args.dpi };
-    let project = match deckspec::project::load(&args.project) {
+    let mut project = match deckspec::project::load(&args.project) {
         Ok(p) => p,
         Err(e) => return fail(&e),
     };
+    if !args.sweep {
+        // The figures without `--sweep` do not need them: do not spend the run's time on them.
+        project.sweeps.clear();
+    }
     let mut pipeline = Pipeline::new();
     pipeline.progress = Some(Box::new(|m| eprintln!("· {m}")));
     let run = match pipeline.run(&project, args.case.as_deref()) {
@@ -79,7 +80,15 @@ pub fn run(args: &ExportArgs) -> ExitCode {
     let cx = FigureContext::new(&run, &project);
     let mut list = figures::all_figures(&cx, None, args.monte_carlo);
     if args.sweep {
-        list.extend(sweeps(&project, &run, &cx.date));
+        let maps = figures::sweep_figures(&cx);
+        if maps.is_empty() {
+            let why = match &args.case {
+                Some(c) => format!("the project has no [[sweep]] over case \"{c}\""),
+                None => "the project has no [[sweep]] table (README, \"Sweeps\")".to_string(),
+            };
+            list.push(("sweep maps".to_string(), Err(PlotError::NotApplicable(why))));
+        }
+        list.extend(maps);
     }
     let mut failed = false;
     for (stem, fig) in list {
@@ -126,55 +135,4 @@ fn write(
         std::fs::write(&path, s).map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
     }
     Ok(path)
-}
-
-/// Peak periods (s) and headings (°) of the overlap sweep.
-const SWEEP_TP_S: (f64, f64, usize) = (1.5, 15.0, 19);
-const SWEEP_HEADING_DEG: (f64, f64, usize) = (0.0, 180.0, 13);
-
-fn steps((a, b, n): (f64, f64, usize)) -> Vec<f64> {
-    (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect()
-}
-
-/// For each sea case: the overlap (all directions) over Tp × heading, the case's own point
-/// marked. Each point reruns the excitation stage for the modified case.
-fn sweeps(project: &Project, run: &RunResult, date: &str) -> Vec<(String, Result<Figure, PlotError>)> {
-    let basis = &run.artefacts.basis;
-    let xi = &run.artefacts.xi;
-    let mut out = Vec::new();
-    for cr in &run.cases {
-        let Some(spec) = project.cases.iter().find(|c| c.name == cr.name) else { continue };
-        let CaseKind::Sea { sea, heading_deg, .. } = &spec.kind else { continue };
-        let (tps, heads) = (steps(SWEEP_TP_S), steps(SWEEP_HEADING_DEG));
-        let point = |tp: f64, head: f64| -> f64 {
-            let mut c: CaseSpec = spec.clone();
-            if let CaseKind::Sea { sea, heading_deg, .. } = &mut c.kind {
-                sea.tp = tp;
-                heading_deg.clone_from(&head);
-            }
-            let Ok(files) = case_files(&c) else { return f64::NAN };
-            match excitation_stage(project, &c, &files).map(|e| e.excitation) {
-                Ok(Excitation::Psd(deck)) => overlap::structure_overlap(basis, xi, &deck, None)
-                    .ok()
-                    .and_then(|r| r.total_percent.value())
-                    .unwrap_or(f64::NAN),
-                _ => f64::NAN,
-            }
-        };
-        let z: Vec<Vec<f64>> = heads.iter().map(|&h| tps.iter().map(|&t| point(t, h)).collect()).collect();
-        let grid = SweepGrid {
-            x: GridAxis { quantity: "peak period Tp".into(), unit: "s".into(), values: tps },
-            y: GridAxis { quantity: "wave heading".into(), unit: "°".into(), values: heads },
-            z_quantity: "overlap".into(),
-            z_unit: "%".into(),
-            z,
-            design: Some((sea.tp, *heading_deg)),
-        };
-        let title = format!("Overlap over peak period and heading (Hs {} m)", figures::sig3(sea.hs));
-        out.push((
-            format!("{}-sweep-overlap", slug(&cr.name)),
-            figures::sweep_map(&grid, &run.project, Some(&cr.name), &title, date),
-        ));
-    }
-    out
 }

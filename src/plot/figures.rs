@@ -910,6 +910,42 @@ pub fn sweep_map(
     })
 }
 
+/// The sweep maps of a run: per `[[sweep]]` of [`RunResult::sweeps`], the overlap and the
+/// worst expected maximum of each `[[output]]` and unit over its grid (Tp on the horizontal
+/// axis, the design point ringed: [`SweepGrid::from_sweep`]). Names
+/// `sweep-<sweep>-overlap` and `sweep-<sweep>-<output>[-<unit>]` (the unit only when the
+/// output has several, as a `base_force`).
+pub fn sweep_figures(cx: &FigureContext) -> Vec<(String, Result<Figure, PlotError>)> {
+    let mut out = Vec::new();
+    for sw in &cx.run.sweeps {
+        let stem = format!("sweep-{}", slug(&sw.name));
+        let what = match sw.kind {
+            "hs_tp" => "Hs and Tp",
+            "tp_heading" => "Tp and heading",
+            _ => "the scatter diagram",
+        };
+        let map = |values: &[Vec<Option<f64>>], quantity: &str, unit: &str, title: String| {
+            SweepGrid::from_sweep(sw, values, quantity, unit)
+                .and_then(|g| sweep_map(&g, &cx.run.project, Some(&sw.case), &title, &cx.date))
+        };
+        out.push((
+            format!("{stem}-overlap"),
+            map(&sw.overlap_percent, "overlap", "%", format!("Overlap over {what} ({})", sw.name)),
+        ));
+        for w in &sw.worst_expected_max {
+            let units = sw.worst_expected_max.iter().filter(|o| o.name == w.name).count();
+            let name = if units > 1 {
+                format!("{stem}-{}-{}", slug(&w.name), slug(&w.unit))
+            } else {
+                format!("{stem}-{}", slug(&w.name))
+            };
+            let title = format!("Expected maximum of {} over {what} ({})", w.name, sw.name);
+            out.push((name, map(&w.values, &format!("E[max] {}", w.name), &w.unit, title)));
+        }
+    }
+    out
+}
+
 // ------------------------------------------------------------------ 7. mode shape
 
 /// The view of a wireframe.

@@ -1,7 +1,9 @@
 //! A plain grid of results over two swept parameters (Hs × Tp, Tp × heading, …) for the sweep
-//! heat map; independent of how the sweep was run.
+//! heat map, and its construction from a project `[[sweep]]` result
+//! ([`SweepGrid::from_sweep`]).
 
 use super::PlotError;
+use crate::project::sweep::{SweepAxis, SweepResult};
 use serde::Serialize;
 
 /// One swept parameter: its name, unit and the values (strictly increasing).
@@ -60,6 +62,58 @@ impl SweepGrid {
             )));
         }
         Ok(())
+    }
+}
+
+/// Quantity and unit of a project sweep axis (`hs_m`, `tp_s`, `heading_deg`) on a figure.
+fn axis_of(a: &SweepAxis) -> GridAxis {
+    let (quantity, unit) = match a.name {
+        "hs_m" => ("significant wave height Hs", "m"),
+        "tp_s" => ("peak period Tp", "s"),
+        "heading_deg" => ("wave heading", "°"),
+        other => (other, ""),
+    };
+    GridAxis { quantity: quantity.into(), unit: unit.into(), values: a.values.clone() }
+}
+
+impl SweepGrid {
+    /// One matrix of a project sweep (`values[i][j]` at `sweep.rows.values[i]`,
+    /// `sweep.columns.values[j]`, e.g. [`SweepResult::overlap_percent`]) as a grid with the
+    /// peak period Tp on the horizontal axis in every kind of sweep: a Tp × heading sweep
+    /// (Tp along its rows) is transposed, an Hs × Tp or scatter sweep is not. Cells without
+    /// a value (`None`: not applicable, or a scatter cell of probability 0) become NaN; the
+    /// sweep's design point (the case's own values) is marked.
+    pub fn from_sweep(
+        sweep: &SweepResult,
+        values: &[Vec<Option<f64>>],
+        z_quantity: &str,
+        z_unit: &str,
+    ) -> Result<Self, PlotError> {
+        let (nr, nc) = (sweep.rows.values.len(), sweep.columns.values.len());
+        if values.len() != nr || values.iter().any(|r| r.len() != nc) {
+            return Err(PlotError::Invalid(format!(
+                "sweep \"{}\": {z_quantity} is not a {nr} × {nc} matrix",
+                sweep.name
+            )));
+        }
+        let at = |i: usize, j: usize| values[i][j].unwrap_or(f64::NAN);
+        let (rows, columns) = (axis_of(&sweep.rows), axis_of(&sweep.columns));
+        let (x, y, z, design) = if sweep.rows.name == "tp_s" {
+            let z = (0..nc).map(|j| (0..nr).map(|i| at(i, j)).collect()).collect();
+            (rows, columns, z, (sweep.design.row_value, sweep.design.column_value))
+        } else {
+            let z = (0..nr).map(|i| (0..nc).map(|j| at(i, j)).collect()).collect();
+            (columns, rows, z, (sweep.design.column_value, sweep.design.row_value))
+        };
+        // Mark the design point only where the map can show it (inside the cells' span).
+        let inside = |a: &GridAxis, v: f64| {
+            let e = cell_edges(&a.values);
+            e[0] <= v && v <= e[e.len() - 1]
+        };
+        let design = (inside(&x, design.0) && inside(&y, design.1)).then_some(design);
+        let grid = Self { x, y, z_quantity: z_quantity.into(), z_unit: z_unit.into(), z, design };
+        grid.check()?;
+        Ok(grid)
     }
 }
 
