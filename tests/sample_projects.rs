@@ -275,3 +275,16 @@ fn crane_sweeps_cover_the_design_and_short_period_seas() {
     assert_sweeps("b570-crane", "design sea, beam", "short-period sea, head, 12 kn");
     assert_sweeps("b577-crane", "design sea, beam", "short-period sea, bow quartering, 10 kn");
 }
+
+/// Links that would share a node (a node may depend on one link only) are refused by the
+/// generator with a message, not written for the reader to reject: on 16 nodes round the
+/// column the two cylinder-base patches meet.
+#[test]
+fn a_mesh_too_coarse_for_disjoint_links_is_refused() {
+    let coarse = Crane { n_circ: 16, ..Crane::b570() };
+    let e = coarse.build().expect_err("the cylinder-base patches overlap");
+    assert!(e.contains("would belong to CYLPATCH2 and to CYLPATCH4"), "{e}");
+    // The cable variant has no cylinders and builds at that density.
+    let cables = Crane { n_circ: 16, ..Crane::b577() };
+    assert_eq!(cables.build().expect("builds").links.len(), 5);
+}
