@@ -138,6 +138,46 @@ pub fn cell_edges(v: &[f64]) -> Vec<f64> {
 mod tests {
     use super::*;
 
+    fn tp_heading_sweep(design: (f64, f64)) -> SweepResult {
+        use crate::project::sweep::DesignPoint;
+        SweepResult {
+            name: "s".into(),
+            case: "c".into(),
+            kind: "tp_heading",
+            rows: SweepAxis { name: "tp_s", values: vec![1.0, 2.0, 3.0] },
+            columns: SweepAxis { name: "heading_deg", values: vec![90.0, 180.0] },
+            design: DesignPoint { row_value: design.0, column_value: design.1, index: None },
+            probability: None,
+            points: 6,
+            overlap_percent: vec![
+                vec![Some(1.0), Some(2.0)],
+                vec![Some(3.0), None],
+                vec![Some(5.0), Some(6.0)],
+            ],
+            worst_expected_max: Vec::new(),
+            expected_max: Vec::new(),
+            warnings: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn a_tp_heading_sweep_is_transposed_and_an_off_map_design_not_marked() {
+        let sw = tp_heading_sweep((2.0, 180.0));
+        let g = SweepGrid::from_sweep(&sw, &sw.overlap_percent, "overlap", "%").expect("grid");
+        assert_eq!((g.x.quantity.as_str(), g.y.quantity.as_str()), ("peak period Tp", "wave heading"));
+        // z[iy][ix] at (Tp[ix], heading[iy]) = values[ix][iy].
+        assert_eq!(g.z[0], vec![1.0, 3.0, 5.0]);
+        assert_eq!(g.z[1][0], 2.0);
+        assert!(g.z[1][1].is_nan());
+        assert_eq!(g.design, Some((2.0, 180.0)));
+        // Heading edges run 45°..225°: a following-sea design point is off the map.
+        let off = tp_heading_sweep((2.0, 0.0));
+        assert_eq!(SweepGrid::from_sweep(&off, &off.overlap_percent, "o", "%").expect("grid").design, None);
+        let short = vec![vec![Some(1.0)]];
+        let e = SweepGrid::from_sweep(&sw, &short, "overlap", "%").expect_err("shape");
+        assert!(e.to_string().contains("not a 3 × 2 matrix"), "{e}");
+    }
+
     #[test]
     fn edges_bracket_centres() {
         assert_eq!(cell_edges(&[1.0, 2.0, 4.0]), vec![0.5, 1.5, 3.0, 5.0]);
