@@ -160,7 +160,9 @@ fn assert_links_move_rigidly(crane: &Crane, r: &RunResult, project: &str) {
     }
     assert!(bodies > 0 && pins == 2 * an.modes.len(), "{project}: {bodies} body checks, {pins} pin checks");
     // The free hinge shows: some mode turns the jib about the pins by a fair share of its
-    // largest motion (rounding-level values would mean a welded joint).
+    // largest motion (measured: 6.7 for b570, 3.2 for b577; a welded joint gives rounding,
+    // ~1e-12).
+    eprintln!("{project}: largest hinge rotation × jib length / u_max = {hinge:.3}");
     assert!(hinge > 0.05, "{project}: the jib does not hinge about its pins ({hinge:e})");
 }
 
