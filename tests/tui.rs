@@ -20,8 +20,24 @@ use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 use ratatui::style::{Color, Modifier};
 
-/// The tutorial project's snapshot, from one real pipeline run (on a copy, without the disk
-/// cache) per test binary.
+/// Two sweeps of the tutorial's design case (Hs 5 m, Tp 9 s, beam sea): its design sea state
+/// lies on both grids, at row 1, column 2.
+const FIXTURE_SWEEPS: &str = r#"
+[[sweep]]
+name = "Hs x Tp"
+case = "design sea, beam"
+hs = [3.0, 5.0, 7.0]
+tp = "5:2:13"
+
+[[sweep]]
+name = "Tp x heading"
+case = "design sea, beam"
+tp = [7.0, 9.0, 11.0]
+heading_deg = [0.0, 45.0, 90.0, 135.0, 180.0]
+"#;
+
+/// The tutorial project's snapshot with [`FIXTURE_SWEEPS`] added, from one real pipeline run
+/// (on a copy, without the disk cache) per test binary.
 fn fixture() -> Arc<ProjectSnapshot> {
     static SNAP: OnceLock<Arc<ProjectSnapshot>> = OnceLock::new();
     Arc::clone(SNAP.get_or_init(|| {
@@ -30,6 +46,9 @@ fn fixture() -> Arc<ProjectSnapshot> {
         for f in ["project.toml", "mast.inp"] {
             std::fs::copy(src.join(f), tmp.path().join(f)).expect("copy the tutorial");
         }
+        let toml = tmp.path().join("project.toml");
+        let text = std::fs::read_to_string(&toml).expect("read the copy");
+        std::fs::write(&toml, text + FIXTURE_SWEEPS).expect("add the sweeps");
         let project = load(tmp.path()).expect("tutorial loads");
         let mut p = Pipeline::new();
         p.disk_cache = false;
@@ -50,14 +69,15 @@ fn keymap() -> KeyMap {
 /// A workbench with the tutorial's result (up to date, run at 12:00:00) and a second,
 /// failed project.
 fn app_with_result(mode: ColorMode) -> App {
+    app_with(mode, fixture())
+}
+
+fn app_with(mode: ColorMode, snapshot: Arc<ProjectSnapshot>) -> App {
     let dirs = [PathBuf::from("projects/tutorial-mast"), PathBuf::from("projects/broken-crane")];
     let mut app = App::new(PathBuf::from("projects"), &dirs, Theme::new(mode), keymap());
     update(
         &mut app,
-        Msg::Project {
-            index: 0,
-            event: ProjectEvent::Finished { snapshot: fixture(), time: "12:00:00".into() },
-        },
+        Msg::Project { index: 0, event: ProjectEvent::Finished { snapshot, time: "12:00:00".into() } },
     );
     update(
         &mut app,
@@ -372,11 +392,11 @@ fn edits_and_undo_are_effects_on_project_toml() {
     assert_eq!((e.field, e.case.as_deref()), (Field::Hs, Some("design sea, beam")));
     assert_eq!((e.from, e.to), (5.0, 4.5));
     assert!(app.status.contains("Hs 5.0 m → 4.5 m"), "{}", app.status);
-    // Heading wraps; γ starts from the default for Tp/√Hs when not given.
-    assert!(
-        (app.field_value(Field::Gamma).expect("γ") - deckspec::tui::app::default_gamma(5.0, 9.0)).abs()
-            < 1e-12
-    );
+    // Heading wraps; γ starts from the default for Tp/√Hs when not given, with the Hs just
+    // written (4.5 m), before the recompute.
+    let gamma = app.field_value(Field::Gamma).expect("γ");
+    assert!((gamma - deckspec::tui::app::default_gamma(4.5, 9.0)).abs() < 1e-12, "{gamma}");
+    assert!((gamma - deckspec::tui::app::default_gamma(5.0, 9.0)).abs() > 1e-3);
     assert_eq!(Field::Heading.step(350.0, true), 5.0);
     // Undo: the last edit reversed, then the one before.
     let fx = keys(&mut app, "u");
@@ -430,4 +450,158 @@ fn key_map_from_toml() {
     assert_eq!(err("down = [\"q\"]"), "my.toml: key \"q\" is bound to both quit and down");
     assert_eq!(err("down = [\"hyper-x\"]"), "my.toml: down: unknown key \"hyper-x\"");
     assert!(err("down = 3").starts_with("my.toml:1:8: "), "{}", err("down = 3"));
+}
+
+/// The Sweep screen's map area at `w` columns: left of the side panel, inside the borders.
+fn map_cells(buf: &Buffer, w: u16) -> impl Iterator<Item = (u16, u16, &ratatui::buffer::Cell)> {
+    let side = if w >= 120 { 40 } else { 30 };
+    let h = buf.area.height;
+    (2..h - 3).flat_map(move |y| (1..w - side - 1).map(move |x| (x, y, &buf[(x, y)])))
+}
+
+#[test]
+fn sweep_heat_map_other_layer_and_empty_state() {
+    let mut app = app_with_result(ColorMode::Sixteen);
+    keys(&mut app, "6");
+    assert_eq!(app.sweep_cell(), Some([1, 2]), "the design cell is selected first");
+    // The second sweep (Tp × heading), its expected-maximum layer.
+    keys(&mut app, "Sv");
+    assert_eq!((app.sweep, app.sweep_layer), (1, 1));
+    for (w, h) in [(80, 24), (160, 48)] {
+        let t = text(&render(&app, w, h));
+        assert!(t.contains("E[max] lamp displacement [m]") && t.contains("heading [°]"), "{t}");
+        insta::assert_snapshot!(format!("sweep_heading_emax_{w}x{h}"), t);
+    }
+    // A project without [[sweep]].
+    let mut bare = (*fixture()).clone();
+    bare.sweeps.clear();
+    let mut app = app_with(ColorMode::Sixteen, Arc::new(bare));
+    keys(&mut app, "6vSlk0");
+    assert_eq!(app.sweep_cell(), None);
+    for (w, h) in [(80, 24), (160, 48)] {
+        let t = text(&render(&app, w, h));
+        assert!(t.contains("no sweep in projects/tutorial-mast"), "{t}");
+        insta::assert_snapshot!(format!("sweep_empty_{w}x{h}"), t);
+    }
+}
+
+#[test]
+fn sweep_cells_are_the_runs_values() {
+    let f = fixture();
+    assert_eq!(f.sweeps.len(), 2);
+    let v = &f.sweeps[0];
+    assert_eq!((v.rows.label, v.rows.unit, v.columns.label, v.columns.unit), ("Hs", "m", "Tp", "s"));
+    assert_eq!(v.columns.values, vec![5.0, 7.0, 9.0, 11.0, 13.0]);
+    assert_eq!(v.design.index, Some([1, 2]));
+    // The design cell is the case itself run again through the same stages: its overlap is
+    // the case's own to round-off (same operations in the same order; 1e-9 relative).
+    let case = f.cases[0].overlap_percent.value().expect("case overlap");
+    let cell = v.layers[0].at([1, 2]).expect("design cell");
+    assert!((cell - case).abs() <= 1e-9 * case.abs(), "{cell} vs {case}");
+    // Overlap first, then the worst expected maximum of each [[output]] and unit.
+    let names: Vec<&str> = v.layers.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(&names[..3], ["overlap", "E[max] lamp displacement", "E[max] lamp acceleration"]);
+    // The panel beside the map shows the selected (design) cell's value from the snapshot.
+    let mut app = app_with_result(ColorMode::Sixteen);
+    keys(&mut app, "6");
+    let t = text(&render(&app, 160, 48));
+    assert!(t.contains(&format!("{} %", deckspec::tui::widgets::num(cell))), "{t}");
+    assert!(t.contains("Hs 5 m · Tp 9 s"), "{t}");
+    // Moving right selects Tp = 11 s.
+    keys(&mut app, "l");
+    let right = v.layers[0].at([1, 3]).expect("cell");
+    let t = text(&render(&app, 160, 48));
+    assert!(
+        t.contains("Hs 5 m · Tp 11 s") && t.contains(&format!("{} %", deckspec::tui::widgets::num(right)))
+    );
+}
+
+#[test]
+fn sweep_design_marker_and_selection_are_styled() {
+    let mut app = app_with_result(ColorMode::Sixteen);
+    keys(&mut app, "6");
+    for (w, h) in [(80, 24), (160, 48)] {
+        let buf = render(&app, w, h);
+        let stars: Vec<_> = map_cells(&buf, w).filter(|(_, _, c)| c.symbol() == "*").collect();
+        assert_eq!(stars.len(), 2, "both edges of the design cell's middle line");
+        for (_, _, c) in &stars {
+            assert_eq!(c.fg, Color::LightMagenta);
+            assert!(c.modifier.contains(Modifier::BOLD));
+        }
+        // The selection (the design cell at first) is the only blue block of the map, and
+        // holds the markers.
+        let blue: Vec<(u16, u16)> =
+            map_cells(&buf, w).filter(|(_, _, c)| c.bg == Color::Blue).map(|(x, y, _)| (x, y)).collect();
+        assert!(!blue.is_empty());
+        assert!(stars.iter().all(|(x, y, _)| blue.contains(&(*x, *y))), "the design cell is selected");
+    }
+    // After `l` the selection moves right; the design cell keeps its markers, unselected.
+    keys(&mut app, "l");
+    let buf = render(&app, 160, 48);
+    let stars: Vec<(u16, u16)> =
+        map_cells(&buf, 160).filter(|(_, _, c)| c.symbol() == "*").map(|(x, y, _)| (x, y)).collect();
+    assert_eq!(stars.len(), 2);
+    let blue: Vec<(u16, u16)> =
+        map_cells(&buf, 160).filter(|(_, _, c)| c.bg == Color::Blue).map(|(x, y, _)| (x, y)).collect();
+    assert!(!blue.is_empty() && stars.iter().all(|s| !blue.contains(s)));
+    assert!(blue.iter().all(|b| b.0 > stars[1].0), "the selection is right of the design cell");
+    // Heat shades: five glyphs, each level its own colour.
+    let colours: std::collections::HashSet<(String, Color)> = map_cells(&buf, 160)
+        .filter(|(_, _, c)| {
+            deckspec::tui::screens::sweep::GLYPHS.contains(&c.symbol()) && c.bg != Color::Blue
+        })
+        .map(|(_, _, c)| (c.symbol().to_string(), c.fg))
+        .collect();
+    let glyphs: std::collections::HashSet<&String> = colours.iter().map(|(g, _)| g).collect();
+    assert_eq!(glyphs.len(), colours.len(), "one colour per shade: {colours:?}");
+
+    // Monochrome: no colour; the marker bold + underlined, the selection reversed, and the
+    // legend still maps every shade character to a range.
+    let mut mono = app_with_result(ColorMode::Mono);
+    keys(&mut mono, "6");
+    let buf = render(&mono, 80, 24);
+    assert!(buf.content().iter().all(|c| c.fg == Color::Reset && c.bg == Color::Reset), "no colour");
+    let stars: Vec<_> = map_cells(&buf, 80).filter(|(_, _, c)| c.symbol() == "*").collect();
+    assert_eq!(stars.len(), 2);
+    assert!(stars.iter().all(|(_, _, c)| c.modifier.contains(Modifier::BOLD | Modifier::UNDERLINED)));
+    assert!(stars.iter().all(|(_, _, c)| c.modifier.contains(Modifier::REVERSED)), "selected");
+    let t = text(&buf);
+    for g in deckspec::tui::screens::sweep::GLYPHS {
+        assert!(t.contains(&format!(" {g}{g} ")), "legend row for {g}:\n{t}");
+    }
+}
+
+#[test]
+fn sweep_keys_move_the_cell_and_cycle_layers_and_sweeps() {
+    let mut app = app_with_result(ColorMode::Sixteen);
+    keys(&mut app, "6");
+    let layers = fixture().sweeps[0].layers.len();
+    // Rows grow upwards: k is up (Hs larger), j down; h / l along Tp; clamped at the edges.
+    keys(&mut app, "k");
+    assert_eq!(app.sweep_cell(), Some([2, 2]));
+    keys(&mut app, "kk");
+    assert_eq!(app.sweep_cell(), Some([2, 2]));
+    keys(&mut app, "jjjhhhh");
+    assert_eq!(app.sweep_cell(), Some([0, 0]));
+    keys(&mut app, "g");
+    assert_eq!(app.sweep_cell(), Some([2, 0]), "g: the top row");
+    keys(&mut app, "G");
+    assert_eq!(app.sweep_cell(), Some([0, 0]), "G: the bottom row");
+    keys(&mut app, "0");
+    assert_eq!(app.sweep_cell(), Some([1, 2]), "0: back to the design cell");
+    // v cycles the layers, wrapping.
+    for k in 1..=layers {
+        keys(&mut app, "v");
+        assert_eq!(app.sweep_layer, k % layers);
+    }
+    // S: the next sweep, from its design cell.
+    keys(&mut app, "lS");
+    assert_eq!((app.sweep, app.sweep_cell()), (1, Some([1, 2])));
+    keys(&mut app, "S");
+    assert_eq!(app.sweep, 0);
+    // e on the Sweep screen exports the map shown.
+    keys(&mut app, "vv");
+    let fx = keys(&mut app, "e");
+    let [Effect::Export { screen, sweep, sweep_layer, all, .. }] = fx.as_slice() else { panic!("{fx:?}") };
+    assert_eq!((*screen, *sweep, *sweep_layer, *all), (Screen::Sweep, 0, 2, false));
 }

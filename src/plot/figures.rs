@@ -85,7 +85,8 @@ impl<'a> FigureContext<'a> {
         })
     }
 
-    fn engine(&self, deck: &DeckPsd) -> Result<PsdEngine, PlotError> {
+    /// The PSD engine of the response stage for `deck` (the workbench draws its curves too).
+    pub fn engine(&self, deck: &DeckPsd) -> Result<PsdEngine, PlotError> {
         // The response stage's grid (same coverage policy); its convergence check is not
         // repeated here (the run reported it).
         let opts = PsdOptions {
@@ -213,19 +214,51 @@ fn direction_name(direction: Option<usize>) -> &'static str {
 
 // ------------------------------------------------------------------ 1. overlap
 
-/// Figure 1: excitation density p_e and structure density p_s (unit area, per Hz) with the
-/// common area min(p_e, p_s) shaded and the overlap percentage (`response::overlap`) in the
-/// legend. `direction`: `None` for all excited directions (trace), else 0..6.
-pub fn overlap(
+/// The densities of figure 1 for one direction, per Hz (p(f) = 2π p(ω)), on a grid that
+/// reaches past the excitation table to show p_s whole; also what the workbench's Spectra
+/// and Modes screens draw.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OverlapCurves {
+    /// The grid's circular frequencies (rad/s).
+    pub omega: Vec<f64>,
+    /// The same nodes in Hz.
+    pub f_hz: Vec<f64>,
+    /// Excitation density p_e (1/Hz).
+    pub pe: Vec<f64>,
+    /// Structure density p_s (1/Hz).
+    pub ps: Vec<f64>,
+    /// The common area min(p_e, p_s) (1/Hz).
+    pub common: Vec<f64>,
+    /// The overlap itself (`response::overlap`, on the engine's own grid): total, per mode.
+    pub result: overlap::OverlapResult,
+}
+
+impl OverlapCurves {
+    /// The frequency range figure 1 shows (Hz): 99.9 % of each density's area (linear axis,
+    /// from 0), or 99.8 % (log axis); with the note saying so.
+    pub fn range(&self, scale: Scale) -> (f64, f64, &'static str) {
+        let (f, pe, ps) = (&self.f_hz, &self.pe, &self.ps);
+        let f_hi = (quantile(f, pe, 0.999).max(quantile(f, ps, 0.999)) * 1.15).min(f[f.len() - 1]);
+        match scale {
+            Scale::Linear => (0.0, f_hi, "frequency range holds 99.9 % of each density's area"),
+            Scale::Log10 => {
+                let lo = quantile(f, pe, 0.001).min(quantile(f, ps, 0.001)) / 1.3;
+                (lo.max(f[0]).max(f_hi * 1e-4), f_hi, "frequency range holds 99.8 % of each density's area")
+            }
+        }
+    }
+}
+
+/// The curves of figure 1 for case `case` and `direction` (`None`: all excited directions).
+pub fn overlap_curves(
     cx: &FigureContext,
     case: usize,
     direction: Option<usize>,
-    freq_scale: Scale,
-) -> Result<Figure, PlotError> {
-    let (cr, deck) = cx.psd_case(case, "the overlap figure")?;
+) -> Result<OverlapCurves, PlotError> {
+    let (_, deck) = cx.psd_case(case, "the overlap figure")?;
     let basis = &cx.run.artefacts.basis;
     let xi = &cx.run.artefacts.xi;
-    let res = overlap::structure_overlap(basis, xi, deck, direction).map_err(engine_err)?;
+    let result = overlap::structure_overlap(basis, xi, deck, direction).map_err(engine_err)?;
     // The engine's overlap grid ends with the excitation table (p_e = 0 beyond, so the
     // overlap does too); the figure also shows p_s past the table, on the same kind of grid
     // (table nodes, background, every mode's peak cluster) over the wider range.
@@ -238,21 +271,28 @@ pub fn overlap(
     let ps = overlap::structure_density(basis, xi, deck, &grid, direction).map_err(engine_err)?.ok_or_else(
         || PlotError::NotApplicable(format!("no mode participates in {}", direction_name(direction))),
     )?;
-    let f: Vec<f64> = grid.omega.iter().map(|&w| hz(w)).collect();
+    let f_hz: Vec<f64> = grid.omega.iter().map(|&w| hz(w)).collect();
     let pe: Vec<f64> = pe.iter().map(|p| 2.0 * PI * p).collect();
     let ps: Vec<f64> = ps.iter().map(|p| 2.0 * PI * p).collect();
     let common: Vec<f64> = pe.iter().zip(&ps).map(|(a, b)| a.min(*b)).collect();
+    Ok(OverlapCurves { omega: grid.omega, f_hz, pe, ps, common, result })
+}
 
-    // Frequency range: 99.9 % of each density's area (both shown whole but for the tails).
-    let f_hi = quantile(&f, &pe, 0.999).max(quantile(&f, &ps, 0.999)) * 1.15;
-    let f_hi = f_hi.min(f[f.len() - 1]);
-    let (f_lo, note) = match freq_scale {
-        Scale::Linear => (0.0, "frequency range holds 99.9 % of each density's area"),
-        Scale::Log10 => {
-            let lo = quantile(&f, &pe, 0.001).min(quantile(&f, &ps, 0.001)) / 1.3;
-            (lo.max(f[0]).max(f_hi * 1e-4), "frequency range holds 99.8 % of each density's area")
-        }
-    };
+/// Figure 1: excitation density p_e and structure density p_s (unit area, per Hz) with the
+/// common area min(p_e, p_s) shaded and the overlap percentage (`response::overlap`) in the
+/// legend. `direction`: `None` for all excited directions (trace), else 0..6.
+pub fn overlap(
+    cx: &FigureContext,
+    case: usize,
+    direction: Option<usize>,
+    freq_scale: Scale,
+) -> Result<Figure, PlotError> {
+    let cr = cx.case(case)?;
+    let curves = overlap_curves(cx, case, direction)?;
+    let (f_lo, f_hi, note) = curves.range(freq_scale);
+    let OverlapCurves { f_hz: f, pe, ps, common, result: res, .. } = curves;
+    let basis = &cx.run.artefacts.basis;
+    let table = &cx.psd_case(case, "the overlap figure")?.1.omega;
     let x = axis("frequency", "Hz", freq_scale, f_lo, f_hi);
     let in_x = |v: f64| v >= f_lo && v <= f_hi;
     let y_hi = f

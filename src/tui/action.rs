@@ -33,9 +33,9 @@ pub enum Action {
     Down,
     /// Selection up
     Up,
-    /// Previous case / direction
+    /// Left: case, direction, cell
     Left,
-    /// Next case / direction
+    /// Right: case, direction, cell
     Right,
     /// First row
     Top,
@@ -87,11 +87,15 @@ pub enum Action {
     ExportAll,
     /// Braille / dot markers
     ToggleMarker,
+    /// Sweep: overlap / E[max] map
+    SweepMetric,
+    /// Sweep: next sweep
+    NextSweep,
 }
 
 impl Action {
     /// Every action, in help order.
-    pub const ALL: [Action; 40] = [
+    pub const ALL: [Action; 42] = [
         Action::Help,
         Action::Quit,
         Action::ScreenProjects,
@@ -124,6 +128,8 @@ impl Action {
         Action::ZoomIn,
         Action::ZoomOut,
         Action::ResetView,
+        Action::SweepMetric,
+        Action::NextSweep,
         Action::NextField,
         Action::PrevField,
         Action::Increase,
@@ -150,8 +156,8 @@ impl Action {
             Action::PrevScreen => "Previous screen",
             Action::Down => "Selection down",
             Action::Up => "Selection up",
-            Action::Left => "Previous case / direction",
-            Action::Right => "Next case / direction",
+            Action::Left => "Left: case, direction, cell",
+            Action::Right => "Right: case, direction, cell",
             Action::Top => "First row",
             Action::Bottom => "Last row",
             Action::NextProject => "Next project",
@@ -177,6 +183,8 @@ impl Action {
             Action::Export => "Export the chart to PNG",
             Action::ExportAll => "Export all figures to PNG",
             Action::ToggleMarker => "Braille / dot markers",
+            Action::SweepMetric => "Sweep: overlap / E[max] map",
+            Action::NextSweep => "Sweep: next sweep",
         }
     }
 }

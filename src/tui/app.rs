@@ -207,6 +207,9 @@ pub enum Effect {
         case: usize,
         output: usize,
         mode: usize,
+        /// The sweep and its layer (Sweep screen).
+        sweep: usize,
+        sweep_layer: usize,
         all: bool,
     },
 }
@@ -319,11 +322,18 @@ pub struct App {
     pub mode_order: Vec<usize>,
     pub sort: SortKey,
     pub case: usize,
+    /// Row of the Response screen's critical-outputs table.
     pub output: usize,
     /// Index into the case's direction curves (Spectra).
     pub direction: usize,
     pub log_axis: bool,
     pub view: ViewState,
+    /// The sweep shown (index into the snapshot's sweeps).
+    pub sweep: usize,
+    /// The sweep's layer shown (overlap, then expected maxima).
+    pub sweep_layer: usize,
+    /// The selected cell (row, column); `None`: the design cell.
+    pub sweep_cell: Option<[usize; 2]>,
     pub log: Vec<LogEntry>,
     /// Log lines scrolled up from the bottom.
     pub log_scroll: usize,
@@ -372,6 +382,9 @@ impl App {
             direction: 0,
             log_axis: true,
             view: ViewState::default(),
+            sweep: 0,
+            sweep_layer: 0,
+            sweep_cell: None,
             log: Vec::new(),
             log_scroll: 0,
             status: String::new(),
@@ -399,6 +412,34 @@ impl App {
     /// The selected case of the selected project.
     pub fn case_view(&self) -> Option<&super::snapshot::CaseView> {
         self.snapshot().and_then(|s| s.cases.get(self.case))
+    }
+
+    /// The sweep shown on the Sweep screen.
+    pub fn sweep_view(&self) -> Option<&super::snapshot::SweepView> {
+        self.snapshot().and_then(|s| s.sweeps.get(self.sweep))
+    }
+
+    /// The selected cell of the sweep shown (row, column): the design cell until moved.
+    pub fn sweep_cell(&self) -> Option<[usize; 2]> {
+        let v = self.sweep_view()?;
+        let [i, j] = self.sweep_cell.unwrap_or_else(|| v.home());
+        let (n, m) = (v.rows.values.len(), v.columns.values.len());
+        (n > 0 && m > 0).then(|| [i.min(n - 1), j.min(m - 1)])
+    }
+
+    /// Moves the selected cell by (rows, columns), within the grid.
+    fn move_sweep_cell(&mut self, di: isize, dj: isize) {
+        let Some([i, j]) = self.sweep_cell() else { return };
+        let Some(v) = self.sweep_view() else { return };
+        let (n, m) = (v.rows.values.len(), v.columns.values.len());
+        let step = |x: usize, d: isize, len: usize| x.saturating_add_signed(d).min(len - 1);
+        self.sweep_cell = Some([step(i, di, n), step(j, dj, m)]);
+    }
+
+    /// The selected output (index into the case's outputs; `output` is its row in the
+    /// critical-outputs table).
+    pub fn output_index(&self) -> usize {
+        self.case_view().map_or(self.output, |c| c.output_at(self.output))
     }
 
     /// The selected mode (index into the snapshot's modes).
@@ -431,7 +472,12 @@ impl App {
         Some(match field {
             Field::Hs => sea.hs_m,
             Field::Tp => sea.tp_s,
-            Field::Gamma => sea.gamma.unwrap_or_else(|| default_gamma(sea.hs_m, sea.tp_s)),
+            // The default γ follows Hs and Tp as written, before the recompute.
+            Field::Gamma => sea.gamma.unwrap_or_else(|| {
+                let hs = self.field_value(Field::Hs).unwrap_or(sea.hs_m);
+                let tp = self.field_value(Field::Tp).unwrap_or(sea.tp_s);
+                default_gamma(hs, tp)
+            }),
             Field::Heading => sea.heading_deg,
             Field::Speed => sea.speed_kn,
             Field::Duration => sea.duration_h,
@@ -481,6 +527,12 @@ impl App {
         self.case = self.case.min(cases.saturating_sub(1));
         self.output = self.output.min(outputs.saturating_sub(1));
         self.direction = self.direction.min(dirs.saturating_sub(1));
+        let (sweeps, layers) = self.snapshot().map_or((0, 0), |s| {
+            let v = s.sweeps.get(self.sweep.min(s.sweeps.len().saturating_sub(1)));
+            (s.sweeps.len(), v.map_or(0, |v| v.layers.len()))
+        });
+        self.sweep = self.sweep.min(sweeps.saturating_sub(1));
+        self.sweep_layer = self.sweep_layer.min(layers.saturating_sub(1));
         self.resort();
     }
 
@@ -582,6 +634,7 @@ fn project_event(app: &mut App, index: usize, event: ProjectEvent) {
                 .iter()
                 .chain(snapshot.notices.iter())
                 .chain(snapshot.cases.iter().flat_map(|c| c.warnings.iter()))
+                .chain(snapshot.sweeps.iter().flat_map(|s| s.warnings.iter()))
                 .cloned()
                 .collect();
             p.snapshot = Some(snapshot);
@@ -683,6 +736,7 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
             match app.screen {
                 Screen::Projects => {
                     app.selected = step(app.selected, n_projects);
+                    app.sweep_cell = None;
                     app.clamp_selection();
                 }
                 Screen::Model | Screen::Modes | Screen::Spectra => app.mode_row = step(app.mode_row, n_modes),
@@ -694,7 +748,8 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                         (app.log_scroll + 1).min(app.log.len())
                     };
                 }
-                Screen::Sweep => {}
+                // Rows increase upwards on the map.
+                Screen::Sweep => app.move_sweep_cell(if down { -1 } else { 1 }, 0),
             }
         }
         Action::Left | Action::Right => {
@@ -704,8 +759,9 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                     app.view.yaw_deg = (app.view.yaw_deg + if fwd { 15.0 } else { -15.0 }).rem_euclid(360.0);
                 }
                 Screen::Spectra => app.direction = wrap(app.direction, n_dirs, fwd),
+                Screen::Sweep => app.move_sweep_cell(0, if fwd { 1 } else { -1 }),
                 Screen::Projects | Screen::Log => {}
-                Screen::Modes | Screen::Response | Screen::Sweep => {
+                Screen::Modes | Screen::Response => {
                     app.case = wrap(app.case, n_cases, fwd);
                     app.clamp_selection();
                 }
@@ -717,6 +773,7 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
             match app.screen {
                 Screen::Projects => {
                     app.selected = if top { 0 } else { last(n_projects) };
+                    app.sweep_cell = None;
                     app.clamp_selection();
                 }
                 Screen::Model | Screen::Modes | Screen::Spectra => {
@@ -724,11 +781,18 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                 }
                 Screen::Response => app.output = if top { 0 } else { last(n_outputs) },
                 Screen::Log => app.log_scroll = if top { app.log.len() } else { 0 },
-                Screen::Sweep => {}
+                // g: the top row, G: the bottom row (as the map is drawn).
+                Screen::Sweep => {
+                    if let (Some([_, j]), Some(v)) = (app.sweep_cell(), app.sweep_view()) {
+                        let i = if top { v.rows.values.len().saturating_sub(1) } else { 0 };
+                        app.sweep_cell = Some([i, j]);
+                    }
+                }
             }
         }
         Action::NextProject | Action::PrevProject => {
             app.selected = wrap(app.selected, n_projects, a == Action::NextProject);
+            app.sweep_cell = None;
             app.clamp_selection();
         }
         Action::NextCase | Action::PrevCase => {
@@ -748,7 +812,18 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
         Action::TiltDown => app.view.tilt_deg = (app.view.tilt_deg - 15.0).max(-90.0),
         Action::ZoomIn => app.view.zoom = (app.view.zoom * 1.25).min(20.0),
         Action::ZoomOut => app.view.zoom = (app.view.zoom / 1.25).max(0.1),
+        Action::ResetView if app.screen == Screen::Sweep => app.sweep_cell = None,
         Action::ResetView => app.view = ViewState { animate: app.view.animate, ..ViewState::default() },
+        Action::SweepMetric => {
+            let n = app.sweep_view().map_or(0, |v| v.layers.len());
+            app.sweep_layer = wrap(app.sweep_layer, n, true);
+        }
+        Action::NextSweep => {
+            let n = app.snapshot().map_or(0, |s| s.sweeps.len());
+            app.sweep = wrap(app.sweep, n, true);
+            app.sweep_cell = None;
+            app.clamp_selection();
+        }
         Action::NextField => {
             let i = Field::ALL.iter().position(|f| *f == app.field).unwrap_or(0);
             app.field = Field::ALL[wrap(i, Field::ALL.len(), true)];
@@ -766,8 +841,10 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                 dir: p.dir.clone(),
                 screen: app.screen,
                 case: app.case,
-                output: app.output,
+                output: app.output_index(),
                 mode: app.mode(),
+                sweep: app.sweep,
+                sweep_layer: app.sweep_layer,
                 all: a == Action::ExportAll,
             }];
         }

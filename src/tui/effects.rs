@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use super::app::{EditRequest, Field, Screen};
-use super::snapshot::ExportSource;
+use super::snapshot::{ExportSource, SweepView};
 use crate::export::{self, RenderOptions};
 use crate::plot::figures::{self, FigureContext, View};
 use crate::plot::{PlotError, Scale};
@@ -90,6 +90,29 @@ pub struct ChartChoice {
     pub case: usize,
     pub output: usize,
     pub mode: usize,
+    pub sweep: usize,
+    pub sweep_layer: usize,
+}
+
+/// The heat map of layer `layer` of sweep `sweep` (as the Sweep screen shows it), with its
+/// file stem.
+fn sweep_figure(
+    cx: &FigureContext,
+    src: &ExportSource,
+    sweep: usize,
+    layer: usize,
+) -> (String, Result<crate::plot::Figure, PlotError>) {
+    let Some(r) = src.run.sweeps.get(sweep) else {
+        return ("sweep".into(), Err(PlotError::NotApplicable("the project has no [[sweep]]".into())));
+    };
+    let view = SweepView::new(r);
+    let Some((grid, l)) = view.grid(layer).zip(view.layers.get(layer)) else {
+        return ("sweep".into(), Err(PlotError::Invalid(format!("sweep layer {layer} out of range"))));
+    };
+    let stem = format!("sweep-{}-{}", figures::slug(&view.name), figures::slug(&l.name));
+    let title =
+        format!("{} over {} and {} (sweep \"{}\")", l.name, view.rows.label, view.columns.label, view.name);
+    (stem, figures::sweep_map(&grid, &src.run.project, Some(&view.case), &title, &cx.date))
 }
 
 /// Exports the current screen's chart, or every report figure; returns the files written.
@@ -99,7 +122,13 @@ pub fn export(src: &ExportSource, choice: &ChartChoice, all: bool) -> Result<Vec
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     let opts = RenderOptions { width: EXPORT_SIZE.0, height: EXPORT_SIZE.1, dpi: 150.0 };
     let list: Vec<(String, Result<crate::plot::Figure, PlotError>)> = if all {
-        figures::all_figures(&cx, None, 0)
+        let mut v = figures::all_figures(&cx, None, 0);
+        for (i, r) in src.run.sweeps.iter().enumerate() {
+            for layer in 0..crate::tui::snapshot::sweep::layers(r).len() {
+                v.push(sweep_figure(&cx, src, i, layer));
+            }
+        }
+        v
     } else {
         let case_stem =
             src.run.cases.get(choice.case).map_or_else(|| "case".into(), |c| figures::slug(&c.name));
@@ -108,7 +137,8 @@ pub fn export(src: &ExportSource, choice: &ChartChoice, all: bool) -> Result<Vec
                 (format!("mode-shape-{}", choice.mode + 1), figures::mode_shape(&cx, choice.mode, View::Iso))
             }
             Screen::Modes => ("modal-mass".to_string(), figures::modal_mass(&cx)),
-            Screen::Spectra | Screen::Sweep => {
+            Screen::Sweep => sweep_figure(&cx, src, choice.sweep, choice.sweep_layer),
+            Screen::Spectra => {
                 (format!("{case_stem}-overlap"), figures::overlap(&cx, choice.case, None, Scale::Log10))
             }
             Screen::Response => (

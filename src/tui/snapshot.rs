@@ -6,14 +6,18 @@ use std::f64::consts::PI;
 use std::sync::Arc;
 
 use crate::model::{Dof, ElementType};
+use crate::plot::figures::{self, FigureContext};
+use crate::plot::{PlotError, Scale};
 use crate::project::file::{CaseKind, Project};
 use crate::project::pipeline::{Excitation, OutputReport, RunResult, StageCounters, StageTimings};
 use crate::response::Stat;
+use crate::response::critical::CriticalEntry;
 use crate::response::damping::Damping;
 use crate::response::frf::{h_abs2, h_abs2_integral};
-use crate::response::grid::GridOptions;
-use crate::response::overlap;
-use crate::response::psd::{PsdEngine, PsdOptions};
+use crate::tui::widgets::log_bounds;
+
+pub mod sweep;
+pub use sweep::SweepView;
 
 /// The wireframe of the model and its mode shapes.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -104,21 +108,40 @@ pub struct DirectionCurves {
 /// Densities of one PSD case on the overlap grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curves {
-    /// Frequency range shown (Hz): where either density is above 1e-4 of its peak, widened
-    /// by a factor 2 on each side, within the grid.
+    /// Frequency range shown (Hz): figure 1's log-axis range (99.8 % of each density's area),
+    /// over the directions.
     pub f_range_hz: (f64, f64),
+    /// The frequency axis bounds: (log10 f) for a log axis, (f from 0, Hz) for a linear one.
+    pub x_log: (f64, f64),
+    pub x_lin: (f64, f64),
     /// Directions with variance (all first).
     pub directions: Vec<DirectionCurves>,
     /// Each mode's |H|² density (unit area per Hz), for the Modes side chart.
     pub mode_density: Vec<Series>,
     pub mode_y_max: Vec<f64>,
+    /// Each mode's overlap with the excitation (all directions, %).
+    pub mode_overlap: Vec<Stat>,
+}
+
+impl CaseView {
+    /// The output shown in row `row` of the critical-outputs table (an index into `outputs`).
+    pub fn output_at(&self, row: usize) -> usize {
+        self.critical.get(row).map_or(row, |e| e.index)
+    }
+}
+
+impl Curves {
+    /// The frequency axis bounds for a log (log10 f) or linear (Hz) axis.
+    pub fn x_bounds(&self, log_axis: bool) -> (f64, f64) {
+        if log_axis { self.x_log } else { self.x_lin }
+    }
 }
 
 /// An output's PSD, log–log: (log10 f, log10 G) with G per Hz.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PsdCurve {
     pub points: Vec<(f64, f64)>,
-    /// Ranges of log10 f and log10 G.
+    /// Axis bounds of log10 f and log10 G: whole decades ([`log_bounds`]).
     pub x_range: (f64, f64),
     pub y_range: (f64, f64),
 }
@@ -155,6 +178,10 @@ pub struct CaseView {
     pub overlap_percent: Stat,
     pub mode_overlap: Vec<Stat>,
     pub outputs: Vec<OutputView>,
+    /// The critical-outputs ranking (`response::critical`): most critical first.
+    pub critical: Vec<CriticalEntry>,
+    /// What the ranking ranks, in words.
+    pub criterion: String,
     pub warnings: Vec<String>,
     pub curves: Option<Curves>,
     /// Editable sea-state values (sea cases).
@@ -182,6 +209,8 @@ pub struct ProjectSnapshot {
     /// A representative ratio for keyboard edits: the first fit ratio, the constant ratio, or
     /// mode 1's ratio.
     pub damping_xi: f64,
+    /// The `[[sweep]]` results as heat-map layers (Sweep screen).
+    pub sweeps: Vec<SweepView>,
     /// The run and project behind the snapshot, for PNG export (off the draw path).
     pub source: Option<Arc<ExportSource>>,
 }
@@ -321,73 +350,64 @@ fn mode_rows(result: &RunResult) -> Vec<ModeRow> {
 
 const DIRECTION_NAMES: [&str; 4] = ["all", "x", "y", "z"];
 
-fn curves(
-    result: &RunResult,
-    deck: &crate::excitation::base::DeckPsd,
-) -> Result<Curves, crate::response::ResponseError> {
-    let basis = &result.artefacts.basis;
-    let xi = &result.artefacts.xi;
-    let grid = overlap::overlap_grid(basis, xi, deck)?;
-    let f_hz: Vec<f64> = grid.omega.iter().map(|w| w / (2.0 * PI)).collect();
-    let v = basis.len();
-    let integ: Vec<f64> = (0..v).map(|r| h_abs2_integral(basis.omega[r], xi[r])).collect();
+/// The Spectra and Modes curves of PSD case `case`: figure 1's densities
+/// ([`figures::overlap_curves`], the curves the PNG export draws) for all directions and each
+/// excited translation, and each mode's |H|² density on the same grid.
+fn curves(cx: &FigureContext, case: usize) -> Result<Curves, PlotError> {
+    let basis = &cx.run.artefacts.basis;
+    let xi = &cx.run.artefacts.xi;
     let mut directions = Vec::new();
+    let mut grid = None;
+    let mut range = (f64::INFINITY, 0.0f64);
     for (slot, dir) in [None, Some(0), Some(1), Some(2)].into_iter().enumerate() {
-        let Ok(pe) = overlap::excitation_density(deck, &grid, dir) else { continue };
-        let dirs: Vec<usize> = match dir {
-            Some(k) => vec![k],
-            None => (0..6).filter(|&k| deck.s.iter().any(|m| m[k][k].re > 0.0)).collect(),
+        let c = match figures::overlap_curves(cx, case, dir) {
+            Ok(c) => c,
+            // A translation without excitation or without participating modes is left out.
+            Err(_) if dir.is_some() => continue,
+            Err(e) => return Err(e),
         };
-        let gam2: Vec<f64> =
-            (0..v).map(|r| dirs.iter().map(|&k| basis.participation[r][k].powi(2)).sum()).collect();
-        let area: f64 = (0..v).map(|r| gam2[r] * integ[r]).sum();
-        if area <= 0.0 {
-            continue;
-        }
-        // Per Hz: p(f) = 2π p(ω).
-        let ps: Vec<f64> = grid
-            .omega
+        let (lo, hi, _) = c.range(Scale::Log10);
+        range = (range.0.min(lo), range.1.max(hi));
+        let y_max = c
+            .f_hz
             .iter()
-            .map(|&w| {
-                2.0 * PI * (0..v).map(|r| gam2[r] * h_abs2(basis.omega[r], xi[r], w)).sum::<f64>() / area
-            })
-            .collect();
-        let pe: Vec<f64> = pe.iter().map(|p| 2.0 * PI * p).collect();
-        let common: Vec<f64> = ps.iter().zip(&pe).map(|(a, b)| a.min(*b)).collect();
-        let total = overlap::structure_overlap(basis, xi, deck, dir)?.total_percent;
-        let y_max = ps.iter().chain(&pe).copied().fold(0.0, f64::max);
+            .zip(c.pe.iter().zip(&c.ps))
+            .filter(|(f, _)| (lo..=hi).contains(*f))
+            .map(|(_, (a, b))| a.max(*b))
+            .fold(0.0, f64::max);
         directions.push(DirectionCurves {
             direction: DIRECTION_NAMES[slot],
-            excitation: Series::new(&f_hz, &pe),
-            structure: Series::new(&f_hz, &ps),
-            common: Series::new(&f_hz, &common),
-            overlap_percent: total,
+            excitation: Series::new(&c.f_hz, &c.pe),
+            structure: Series::new(&c.f_hz, &c.ps),
+            common: Series::new(&c.f_hz, &c.common),
+            overlap_percent: c.result.total_percent.clone(),
             y_max,
         });
+        if grid.is_none() {
+            grid = Some((c.omega, c.f_hz, c.result.per_mode_percent));
+        }
     }
+    let Some((omega, f_hz, per_mode)) = grid else {
+        return Err(PlotError::NotApplicable("no direction has a density".into()));
+    };
     let mut mode_density = Vec::new();
     let mut mode_y_max = Vec::new();
-    for r in 0..v {
+    for r in 0..basis.len() {
+        let integ = h_abs2_integral(basis.omega[r], xi[r]);
         let p: Vec<f64> =
-            grid.omega.iter().map(|&w| 2.0 * PI * h_abs2(basis.omega[r], xi[r], w) / integ[r]).collect();
+            omega.iter().map(|&w| 2.0 * PI * h_abs2(basis.omega[r], xi[r], w) / integ).collect();
         mode_y_max.push(p.iter().copied().fold(0.0, f64::max));
         mode_density.push(Series::new(&f_hz, &p));
     }
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    for d in &directions {
-        for series in [&d.excitation.lin, &d.structure.lin] {
-            let top = series.iter().map(|p| p.1).fold(0.0, f64::max);
-            for &(f, p) in series {
-                if p > 1e-4 * top && f > 0.0 {
-                    lo = lo.min(f);
-                    hi = hi.max(f);
-                }
-            }
-        }
-    }
-    let (g0, g1) = (f_hz.first().copied().unwrap_or(0.0), f_hz.last().copied().unwrap_or(1.0));
-    let f_range_hz = if lo < hi { ((lo / 2.0).max(g0), (hi * 2.0).min(g1)) } else { (g0, g1) };
-    Ok(Curves { f_range_hz, directions, mode_density, mode_y_max })
+    Ok(Curves {
+        f_range_hz: range,
+        x_log: log_bounds(range.0.max(1e-6).log10(), range.1.max(1e-6).log10()),
+        x_lin: (0.0, range.1),
+        directions,
+        mode_density,
+        mode_y_max,
+        mode_overlap: per_mode,
+    })
 }
 
 fn psd_curve(omega: &[f64], s: &[f64]) -> Option<PsdCurve> {
@@ -406,11 +426,7 @@ fn psd_curve(omega: &[f64], s: &[f64]) -> Option<PsdCurve> {
     let (x0, x1) = (points.first()?.0, points.last()?.0);
     let (y0, y1) =
         points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
-    Some(PsdCurve {
-        points,
-        x_range: (x0, x1.max(x0 + 1e-9)),
-        y_range: (y0.floor(), y1.ceil().max(y0.floor() + 1.0)),
-    })
+    Some(PsdCurve { points, x_range: log_bounds(x0, x1), y_range: log_bounds(y0, y1) })
 }
 
 fn damping_text(d: &Damping, mode1_xi: f64) -> (String, f64) {
@@ -430,6 +446,11 @@ impl ProjectSnapshot {
     /// came from) supplies the damping text and the editable sea-state values.
     pub fn build(result: &RunResult, project: Option<&Project>) -> Self {
         let a = &result.artefacts;
+        let cx = FigureContext {
+            run: result,
+            coverage: project.map(|p| p.coverage).unwrap_or_default(),
+            date: String::new(),
+        };
         let mut cases = Vec::new();
         for (i, case) in result.cases.iter().enumerate() {
             let spec = project.and_then(|p| p.cases.iter().find(|c| c.name == case.name));
@@ -460,20 +481,14 @@ impl ProjectSnapshot {
             let mut warnings = case.warnings.clone();
             if let Some(exc) = a.excitations.get(i) {
                 if let Excitation::Psd(deck) = &exc.excitation {
-                    match curves(result, deck) {
-                        Ok(c) => curve = Some(c),
+                    match curves(&cx, i) {
+                        Ok(c) => {
+                            mode_overlap.clone_from(&c.mode_overlap);
+                            curve = Some(c);
+                        }
                         Err(e) => warnings.push(format!("workbench: densities not drawn: {e}")),
                     }
-                    if let Ok(o) = overlap::structure_overlap(&a.basis, &a.xi, deck, None) {
-                        mode_overlap = o.per_mode_percent;
-                    }
-                    let coverage = project.map(|p| p.coverage).unwrap_or_default();
-                    let opts = PsdOptions {
-                        grid: GridOptions { coverage, ..GridOptions::default() },
-                        check_convergence: false,
-                        ..PsdOptions::default()
-                    };
-                    match PsdEngine::new(&a.basis, deck, &a.xi, &opts) {
+                    match cx.engine(deck) {
                         Ok(engine) => {
                             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
                             for (view, o) in outputs.iter_mut().zip(&a.basis.outputs) {
@@ -511,6 +526,8 @@ impl ProjectSnapshot {
                 overlap_percent: case.overlap_percent.clone(),
                 mode_overlap,
                 outputs,
+                critical: case.critical.entries.clone(),
+                criterion: case.critical.criterion.clone(),
                 warnings,
                 curves: curve,
                 sea,
@@ -534,6 +551,7 @@ impl ProjectSnapshot {
             counters: result.counters,
             damping,
             damping_xi,
+            sweeps: result.sweeps.iter().map(|r| SweepView::new(r)).collect(),
             source: None,
         }
     }

@@ -123,6 +123,33 @@ impl Theme {
             _ => self.fg(Color::Rgb(255, 90, 90), Color::LightRed).add_modifier(Modifier::BOLD),
         }
     }
+    /// The design sea state's marker on the sweep map.
+    pub fn design(self) -> Style {
+        match self.mode {
+            ColorMode::Mono => Style::new().add_modifier(Modifier::BOLD | Modifier::UNDERLINED),
+            _ => self.fg(Color::Rgb(255, 80, 200), Color::LightMagenta).add_modifier(Modifier::BOLD),
+        }
+    }
+    /// A heat-map cell of shade `level` of `levels`: the shade character carries the level
+    /// (monochrome too), the colour repeats it (viridis, or five of the 16 ANSI colours).
+    pub fn heat(self, level: u8, levels: usize) -> Style {
+        let top = levels.saturating_sub(1).max(1);
+        let t = f64::from(level).min(top as f64) / top as f64;
+        match self.mode {
+            ColorMode::Mono => Style::new(),
+            ColorMode::Full => {
+                // Viridis from its dark-blue quarter on: the darkest purple is invisible on a
+                // dark terminal background.
+                let c = crate::plot::figures::viridis(0.2 + 0.8 * t);
+                Style::new().fg(Color::Rgb(c.0, c.1, c.2))
+            }
+            ColorMode::Sixteen => {
+                const RAMP: [Color; 5] =
+                    [Color::Blue, Color::Cyan, Color::Green, Color::Yellow, Color::White];
+                Style::new().fg(RAMP[((t * 4.0).round() as usize).min(4)])
+            }
+        }
+    }
     /// The wireframe (undeformed).
     pub fn wire(self) -> Style {
         self.fg(Color::Rgb(140, 140, 140), Color::Gray)

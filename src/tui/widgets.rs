@@ -7,6 +7,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Paragraph, Wrap};
 
 use super::app::{App, RunState};
+use super::snapshot::{CaseView, ProjectSnapshot};
 use crate::response::Stat;
 
 /// A number with about four significant digits, scientific outside 1e-3..1e5.
@@ -88,6 +89,38 @@ pub fn no_result(frame: &mut Frame, area: Rect, app: &App) {
     centered_message(frame, inner(area), lines);
 }
 
+/// The selected project's snapshot, or its empty state ([`no_result`]) drawn in `area`.
+pub fn current_snapshot<'a>(frame: &mut Frame, area: Rect, app: &'a App) -> Option<&'a ProjectSnapshot> {
+    let s = app.snapshot();
+    if s.is_none() {
+        no_result(frame, area, app);
+    }
+    s
+}
+
+/// The selected project's snapshot and case, or the empty state drawn in `area`: no result,
+/// or a project without a `[[case]]`.
+pub fn current_case<'a>(
+    frame: &mut Frame,
+    area: Rect,
+    app: &'a App,
+) -> Option<(&'a ProjectSnapshot, &'a CaseView)> {
+    let s = current_snapshot(frame, area, app)?;
+    let c = s.cases.get(app.case);
+    if c.is_none() {
+        frame.render_widget(block(app, "no case"), area);
+        centered_message(
+            frame,
+            inner(area),
+            vec![
+                Line::styled(format!("{}: no [[case]] in project.toml", s.project), app.theme.warning()),
+                Line::from("add a sea state, a deck PSD or a response spectrum case"),
+            ],
+        );
+    }
+    c.map(|c| (s, c))
+}
+
 /// The area inside a one-cell border.
 pub fn inner(area: Rect) -> Rect {
     Rect {
@@ -98,32 +131,45 @@ pub fn inner(area: Rect) -> Rect {
     }
 }
 
-/// Axis labels for a log10 axis: every decade between the bounds (at most ~6), as `1e-3` etc.
-pub fn log_labels(lo: f64, hi: f64) -> Vec<Span<'static>> {
-    let a = lo.ceil() as i32;
-    let b = hi.floor() as i32;
-    if b < a {
-        return vec![
-            Span::raw(format!("{:.2}", 10f64.powf(lo))),
-            Span::raw(format!("{:.2}", 10f64.powf(hi))),
-        ];
+/// Bounds of a log10 axis around `lo..hi` (log10 values): whole decades, widened downwards
+/// so that at most five equal steps of whole decades span them (see [`log_labels`]).
+pub fn log_bounds(lo: f64, hi: f64) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.0, 1.0);
     }
-    let step = ((b - a) / 5).max(1);
-    let mut v = vec![Span::raw(decade(lo))];
-    let mut e = a;
-    while e <= b {
-        if (f64::from(e) - lo).abs() > 0.3 && (hi - f64::from(e)).abs() > 0.3 {
-            v.push(Span::raw(decade(f64::from(e))));
-        }
-        e += step;
-    }
-    v.push(Span::raw(decade(hi)));
-    v
+    let (lo, hi) = (lo.floor(), hi.ceil().max(lo.floor() + 1.0));
+    let span = hi - lo;
+    let step = (span / 5.0).ceil();
+    (hi - step * (span / step).ceil(), hi)
 }
 
+/// Labels for a log10 axis. ratatui spreads the labels evenly along the axis, so they sit at
+/// lo + k·(hi − lo)/n: on bounds from [`log_bounds`] every label is a whole decade (`1e-3`,
+/// `0.01`, `1`, `100`); other bounds get their two ends only.
+pub fn log_labels(lo: f64, hi: f64) -> Vec<Span<'static>> {
+    let span = hi - lo;
+    let whole = (lo - lo.round()).abs() < 1e-9 && (hi - hi.round()).abs() < 1e-9 && span >= 0.5;
+    let n = if whole {
+        let s = span.round() as i64;
+        (1..=5).rev().find(|d| s % d == 0).unwrap_or(1)
+    } else {
+        1
+    };
+    (0..=n).map(|k| Span::raw(decade(lo + span * k as f64 / n as f64))).collect()
+}
+
+/// 10^x as a label: whole decades as `0.01` … `1000` or `1e-5`; others with four digits.
 fn decade(x: f64) -> String {
-    let v = 10f64.powf(x);
-    if (0.01..1000.0).contains(&v) { num(v) } else { format!("{v:.0e}") }
+    if (x - x.round()).abs() < 1e-9 {
+        let e = x.round() as i32;
+        match e {
+            0..=3 => format!("{}", 10i64.pow(e as u32)),
+            -2..=-1 => format!("{}", 10f64.powi(e)),
+            _ => format!("1e{e}"),
+        }
+    } else {
+        num(10f64.powf(x))
+    }
 }
 
 /// Three labels for a linear axis.
@@ -134,4 +180,26 @@ pub fn lin_labels(lo: f64, hi: f64) -> Vec<Span<'static>> {
 /// A one-line `label value` pair.
 pub fn kv(label: &str, value: String, style: Style) -> Line<'static> {
     Line::from(vec![Span::raw(format!("{label:<12}")), Span::styled(value, style)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn labels(lo: f64, hi: f64) -> Vec<String> {
+        log_labels(lo, hi).into_iter().map(|s| s.content.into_owned()).collect()
+    }
+
+    #[test]
+    fn log_labels_are_evenly_spaced_decades() {
+        assert_eq!(log_bounds(-1.3, 2.2), (-2.0, 3.0));
+        assert_eq!(labels(-2.0, 3.0), ["0.01", "0.1", "1", "10", "100", "1000"]);
+        // 13 decades: widened to 15, in five steps of three.
+        assert_eq!(log_bounds(-14.5, -2.1), (-17.0, -2.0));
+        assert_eq!(labels(-17.0, -2.0), ["1e-17", "1e-14", "1e-11", "1e-8", "1e-5", "0.01"]);
+        // Seven decades: widened to eight, four steps of two.
+        assert_eq!(log_bounds(0.0, 7.0), (-1.0, 7.0));
+        assert_eq!(labels(-1.0, 7.0), ["0.1", "10", "1000", "1e5", "1e7"]);
+        assert_eq!(labels(0.1, 0.9), ["1.259", "7.943"]);
+    }
 }

@@ -11,7 +11,7 @@ use ratatui::widgets::{Paragraph, Wrap};
 use crate::tui::app::{App, ViewState};
 use crate::tui::snapshot::{ModelView, Wireframe};
 use crate::tui::theme::ColorMode;
-use crate::tui::widgets::{block, no_result, num};
+use crate::tui::widgets::{block, current_snapshot, num};
 
 /// Screen coordinates (right, up) of a point for the view angles.
 fn project(p: [f64; 3], c: [f64; 3], v: &ViewState) -> (f64, f64) {
@@ -107,10 +107,7 @@ fn facts(m: &ModelView) -> Vec<Line<'static>> {
 
 /// Draws the Model screen.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
-    let Some(s) = app.snapshot() else {
-        no_result(frame, area, app);
-        return;
-    };
+    let Some(s) = current_snapshot(frame, area, app) else { return };
     let t = app.theme;
     let left_w = if area.width >= 120 { 48 } else { 36 };
     let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(0)]).areas(area);

@@ -8,19 +8,17 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table, TableState};
 
 use crate::tui::app::{App, SortKey};
-use crate::tui::widgets::{block, lin_labels, log_labels, no_result, num, pct};
+use crate::tui::snapshot::CaseView;
+use crate::tui::widgets::{block, current_snapshot, lin_labels, log_labels, num, pct};
 
 /// Draws the Modes screen.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
-    let Some(s) = app.snapshot() else {
-        no_result(frame, area, app);
-        return;
-    };
+    let Some(s) = current_snapshot(frame, area, app) else { return };
     let t = app.theme;
     let case = s.cases.get(app.case);
     let wide = area.width >= 140;
     let (table_area, side) = if wide {
-        let [a, b] = Layout::horizontal([Constraint::Length(96), Constraint::Min(0)]).areas(area);
+        let [a, b] = Layout::horizontal([Constraint::Length(112), Constraint::Min(0)]).areas(area);
         (a, b)
     } else {
         let table_h = (s.modes.len() as u16 + 3).min(area.height.saturating_sub(8)).max(5);
@@ -57,7 +55,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
     ];
     if wide {
         head.extend(["Γx".to_string(), "Γy".into(), "Γz".into()]);
-        widths.extend([Constraint::Length(9), Constraint::Length(9), Constraint::Length(9)]);
+        widths.extend([Constraint::Length(10), Constraint::Length(10), Constraint::Length(10)]);
     }
     let rows = app.mode_order.iter().map(|&i| {
         let m = &s.modes[i];
@@ -90,14 +88,14 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
         .row_highlight_style(t.selected());
     let mut state = TableState::default().with_selected(Some(app.mode_row));
     frame.render_stateful_widget(table, table_area, &mut state);
-    side_chart(frame, side, app);
+    if let Some(c) = case {
+        side_chart(frame, side, app, c);
+    }
 }
 
-fn side_chart(frame: &mut Frame, area: Rect, app: &App) {
+fn side_chart(frame: &mut Frame, area: Rect, app: &App, c: &CaseView) {
     let t = app.theme;
-    let Some(s) = app.snapshot() else { return };
     let mode = app.mode();
-    let Some(c) = s.cases.get(app.case) else { return };
     let Some(curves) = &c.curves else {
         frame.render_widget(
             Paragraph::new(vec![Line::styled(
@@ -111,11 +109,7 @@ fn side_chart(frame: &mut Frame, area: Rect, app: &App) {
     };
     let (Some(md), Some(exc)) = (curves.mode_density.get(mode), curves.directions.first()) else { return };
     let log = app.log_axis;
-    let (x0, x1) = if log {
-        (curves.f_range_hz.0.max(1e-6).log10(), curves.f_range_hz.1.max(1e-6).log10())
-    } else {
-        curves.f_range_hz
-    };
+    let (x0, x1) = curves.x_bounds(log);
     let y_max = curves.mode_y_max.get(mode).copied().unwrap_or(1.0).max(exc.y_max) * 1.05;
     let datasets = vec![
         Dataset::default()
@@ -133,7 +127,7 @@ fn side_chart(frame: &mut Frame, area: Rect, app: &App) {
     ];
     let o = c.mode_overlap.get(mode).map_or_else(|| "n/a".into(), pct);
     let chart = Chart::new(datasets)
-        .block(block(app, format!("mode {} |H|² density vs excitation (all directions) · O = {o}", mode + 1)))
+        .block(block(app, format!("mode {} |H|² vs excitation (all dirs) · O = {o}", mode + 1)))
         .x_axis(
             Axis::default()
                 .title(if log { "f [Hz] (log)" } else { "f [Hz]" })

@@ -8,53 +8,68 @@ use ratatui::widgets::{Axis, Cell, Chart, Dataset, GraphType, Paragraph, Row, Ta
 
 use crate::project::pipeline::RsmReport;
 use crate::tui::app::App;
-use crate::tui::widgets::{block, kv, log_labels, no_result, num, pct, stat};
+use crate::tui::widgets::{block, current_case, kv, log_labels, num, pct, stat};
 
 /// Draws the Response screen.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
-    let Some(s) = app.snapshot() else {
-        no_result(frame, area, app);
-        return;
-    };
+    let Some((_, c)) = current_case(frame, area, app) else { return };
     let t = app.theme;
-    let Some(c) = s.cases.get(app.case) else {
-        no_result(frame, area, app);
-        return;
-    };
     let table_h = (c.outputs.len() as u16 + 3).min(area.height / 3).max(4);
     let [top, bottom] = Layout::vertical([Constraint::Length(table_h), Constraint::Min(0)]).areas(area);
-    let header = Row::new(["output", "unit", "σ", "E[max]", "overlap"]).style(t.header());
-    let rows = c.outputs.iter().map(|o| {
-        let r = &o.report;
-        let emax = r.davenport.expected_max.value().or(match &r.rsm {
-            RsmReport::Value(v) => Some(v.cqc),
-            RsmReport::NotApplicable { .. } => None,
+    let wide = area.width >= 120;
+    let mut head = vec!["#", "output", "unit", "σ", "E[max]", "u / s", "O %"];
+    let mut widths = vec![
+        Constraint::Length(3),
+        Constraint::Min(18),
+        Constraint::Length(6),
+        Constraint::Length(10),
+        Constraint::Length(10),
+        Constraint::Length(7),
+        Constraint::Length(6),
+    ];
+    if wide {
+        head.insert(5, "limit");
+        widths.insert(5, Constraint::Length(10));
+    }
+    // Rows in the ranking's order: limited outputs by utilisation u = E[max]/limit, then the
+    // others by their share s of the largest value of their unit.
+    let rows = (0..c.outputs.len()).map(|row| {
+        let e = c.critical.get(row);
+        let r = &c.outputs[c.output_at(row)].report;
+        let crit = e.map_or_else(String::new, |e| match (e.utilisation, e.share_of_unit_max) {
+            (Some(u), _) => format!("u {u:.2}"),
+            (None, Some(s)) => format!("s {s:.2}"),
+            _ => "n/a".into(),
         });
-        Row::new(vec![
+        let danger = e.and_then(|e| e.utilisation).is_some_and(|u| u >= 1.0);
+        let mut cells = vec![
+            Cell::from(e.map_or_else(|| (row + 1).to_string(), |e| e.rank.to_string())),
             Cell::from(r.name.clone()),
             Cell::from(r.unit),
             Cell::from(stat(&r.rms)),
-            Cell::from(emax.map_or_else(|| "n/a".into(), num)),
-            Cell::from(Span::styled(pct(&r.overlap_percent), t.overlap())),
-        ])
+            Cell::from(e.and_then(|e| e.value).map_or_else(|| "n/a".into(), num)),
+            Cell::from(Span::styled(crit, if danger { t.error() } else { t.text() })),
+            Cell::from(Span::styled(pct(&r.overlap_percent).replace(" %", ""), t.overlap())),
+        ];
+        if wide {
+            cells.insert(5, Cell::from(e.and_then(|e| e.limit).map_or_else(|| "—".into(), num)));
+        }
+        Row::new(cells)
     });
-    let table = Table::new(
-        rows,
-        [
-            Constraint::Min(20),
-            Constraint::Length(7),
-            Constraint::Length(11),
-            Constraint::Length(11),
-            Constraint::Length(9),
-        ],
-    )
-    .header(header)
-    .block(block(app, format!("outputs · case \"{}\"", c.name)))
-    .row_highlight_style(t.selected());
+    let table = Table::new(rows, widths)
+        .header(Row::new(head).style(t.header()))
+        .block(block(
+            app,
+            format!(
+                "critical outputs · case \"{}\" · u = E[max]/limit, s = share of its unit's largest",
+                c.name
+            ),
+        ))
+        .row_highlight_style(t.selected());
     let mut state = TableState::default().with_selected(Some(app.output));
     frame.render_stateful_widget(table, top, &mut state);
 
-    let Some(o) = c.outputs.get(app.output) else { return };
+    let Some(o) = c.outputs.get(c.output_at(app.output)) else { return };
     let r = &o.report;
     let stats_w = if area.width >= 120 { 46 } else { 36 };
     let [stats, chart_area] =

@@ -8,19 +8,12 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph};
 
 use crate::tui::app::App;
-use crate::tui::widgets::{block, lin_labels, log_labels, no_result, pct};
+use crate::tui::widgets::{block, current_case, lin_labels, log_labels, pct};
 
 /// Draws the Spectra screen.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
-    let Some(s) = app.snapshot() else {
-        no_result(frame, area, app);
-        return;
-    };
+    let Some((s, c)) = current_case(frame, area, app) else { return };
     let t = app.theme;
-    let Some(c) = s.cases.get(app.case) else {
-        no_result(frame, area, app);
-        return;
-    };
     let Some(curves) = &c.curves else {
         frame.render_widget(
             Paragraph::new(vec![
@@ -75,19 +68,15 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
         .map(|(i, v)| {
             let f = s.modes.get(*i).map_or(f64::NAN, |m| m.f_hz);
             Line::from(vec![
-                Span::raw(format!(" mode {:>2} {f:>7.3} Hz ", i + 1)),
-                Span::styled(format!("{v:>6.2} %"), t.overlap()),
+                Span::raw(format!(" {:>2} {f:>8.3} Hz ", i + 1)),
+                Span::styled(format!("{v:>5.2} %"), t.overlap()),
             ])
         })
         .collect();
-    frame.render_widget(Paragraph::new(mode_lines).block(block(app, "per mode (all dirs)")), modes);
+    frame.render_widget(Paragraph::new(mode_lines).block(block(app, "mode · f · overlap")), modes);
 
     let log = app.log_axis;
-    let (x0, x1) = if log {
-        (curves.f_range_hz.0.max(1e-6).log10(), curves.f_range_hz.1.max(1e-6).log10())
-    } else {
-        curves.f_range_hz
-    };
+    let (x0, x1) = curves.x_bounds(log);
     let y_max = d.y_max * 1.05;
     let datasets = vec![
         Dataset::default()
