@@ -53,7 +53,7 @@ fn fixture() -> Arc<ProjectSnapshot> {
         let mut p = Pipeline::new();
         p.disk_cache = false;
         let result = p.run(&project, None).expect("tutorial runs");
-        let mut snap = ProjectSnapshot::build(&result, Some(&project));
+        let mut snap = ProjectSnapshot::from_run(&project, result);
         // Paths and timings differ per run: fix them for the snapshots.
         snap.project = "projects/tutorial-mast".into();
         snap.model.file = "projects/tutorial-mast/mast.inp".into();
@@ -604,4 +604,52 @@ fn sweep_keys_move_the_cell_and_cycle_layers_and_sweeps() {
     let fx = keys(&mut app, "e");
     let [Effect::Export { screen, sweep, sweep_layer, all, .. }] = fx.as_slice() else { panic!("{fx:?}") };
     assert_eq!((*screen, *sweep, *sweep_layer, *all), (Screen::Sweep, 0, 2, false));
+}
+
+/// The README's workbench section: its key map is [`KeyMap::markdown`] of the default keys,
+/// and each screen capture (a fenced block after `<!-- capture: NAME -->`) is the snapshot
+/// `tests/snapshots/tui__NAME.snap`.
+#[test]
+fn readme_key_map_and_captures_are_current() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let readme = std::fs::read_to_string(root.join("README.md")).expect("README");
+    let marker = "<!-- key map: generated from assets/keys.toml, checked by tests/tui.rs -->\n";
+    let (_, after) = readme.split_once(marker).expect("the key-map marker in README.md");
+    let table = KeyMap::default_map().markdown();
+    assert!(
+        after.starts_with(&table),
+        "README.md's key map differs from assets/keys.toml; it reads:\n{table}"
+    );
+    let mut captures = 0;
+    for part in readme.split("<!-- capture: ").skip(1) {
+        let (name, rest) = part.split_once(" -->\n").expect("capture marker ends with -->");
+        let body = rest.strip_prefix("```text\n").expect("a ```text block after the capture marker");
+        let (body, _) = body.split_once("```\n").expect("the block ends");
+        let snap = std::fs::read_to_string(root.join(format!("tests/snapshots/tui__{name}.snap")))
+            .unwrap_or_else(|e| panic!("snapshot {name}: {e}"));
+        let (_, snap_body) = snap.split_once("\n---\n").expect("insta header");
+        assert_eq!(body.trim_end(), snap_body.trim_end(), "README capture {name} differs from its snapshot");
+        captures += 1;
+    }
+    assert!(captures >= 3, "screen captures in README.md: {captures}");
+}
+
+#[test]
+fn e_on_the_sweep_screen_writes_the_heat_map_png() {
+    let src = fixture().source.clone().expect("the fixture keeps its run for export");
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mut src = (*src).clone();
+    src.project.dir = tmp.path().to_path_buf();
+    let choice = deckspec::tui::effects::ChartChoice {
+        screen: Screen::Sweep,
+        case: 0,
+        output: 0,
+        mode: 0,
+        sweep: 1,
+        sweep_layer: 1,
+    };
+    let files = deckspec::tui::effects::export(&src, &choice, false).expect("exported");
+    assert_eq!(files, vec![tmp.path().join("figures/sweep-tp-x-heading-e-max-lamp-displacement.png")]);
+    let bytes = std::fs::read(&files[0]).expect("read the PNG");
+    assert!(bytes.starts_with(b"\x89PNG"), "a PNG file");
 }

@@ -1,7 +1,7 @@
 //! The workbench end to end: a keyboard damping edit rewrites project.toml (comments intact)
 //! and leads to a recompute through the Live watcher/worker; and the real binary in a
 //! pseudo-terminal (tmux, part of the development and CI machine image) shows the Modes
-//! screen, then new numbers after a file changes on disk.
+//! screen, then new numbers after a file changes on disk, and exports a figure with `e`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -140,6 +140,10 @@ fn real_binary_in_a_terminal_shows_new_numbers_after_a_file_change() {
         .expect("write");
     let after = wait_for(&session, &|s| mode1_xi(s).as_deref() == Some("2.60"), "the new ξ of mode 1");
     assert!(after.contains("ξ 4.0 %"), "edit bar shows the file's value:\n{after}");
+    // e exports the Modes screen's figure; the status line says where it went.
+    tmux(&["send-keys", "-t", &session, "e"]);
+    wait_for(&session, &|s| s.contains("│ wrote "), "the export's status line");
+    assert!(dir.join("figures/modal-mass.png").is_file(), "figures/modal-mass.png written");
     // q quits and the terminal is given back (the session's only pane ends).
     tmux(&["send-keys", "-t", &session, "q"]);
     let deadline = Instant::now() + Duration::from_secs(10);

@@ -214,6 +214,25 @@ impl KeyMap {
             .unwrap_or_default()
     }
 
+    /// The key map as a Markdown table (two bindings per row, in help order): the README's
+    /// key map is this text, checked by a test.
+    pub fn markdown(&self) -> String {
+        let cells: Vec<String> = self
+            .by_action
+            .values()
+            .filter(|(_, cs)| !cs.is_empty())
+            .map(|(a, cs)| {
+                let keys: Vec<String> = cs.iter().map(|c| format!("`{}`", c.label())).collect();
+                format!("{} | {}", keys.join(" "), a.help().replace('|', "\\|"))
+            })
+            .collect();
+        let rows: Vec<String> = cells
+            .chunks(2)
+            .map(|pair| format!("| {} | {} |\n", pair[0], pair.get(1).map_or(" | ", String::as_str)))
+            .collect();
+        format!("| keys | action | keys | action |\n| --- | --- | --- | --- |\n{}", rows.concat())
+    }
+
     /// (keys, help) for every bound action, in help order.
     pub fn help_lines(&self) -> Vec<(String, &'static str)> {
         self.by_action

@@ -415,13 +415,15 @@ fn psd_curve(omega: &[f64], s: &[f64]) -> Option<PsdCurve> {
     if top <= 0.0 || !top.is_finite() {
         return None;
     }
-    // Twelve decades below the peak are enough to see every mode's peak.
+    // Twelve decades below the peak are enough to see every mode's peak; the frequency axis
+    // covers where the PSD is above that floor (one grid point beyond on each side).
     let floor = top * 1e-12;
-    let points: Vec<(f64, f64)> = omega
-        .iter()
-        .zip(s)
-        .filter(|(w, _)| **w > 0.0)
-        .map(|(&w, &v)| ((w / (2.0 * PI)).log10(), (2.0 * PI * v.max(floor)).log10()))
+    let above: Vec<usize> = (0..s.len()).filter(|&i| omega[i] > 0.0 && s[i] > floor).collect();
+    let (first, last) = (*above.first()?, *above.last()?);
+    let first = (first.saturating_sub(1)..=first).find(|&i| omega[i] > 0.0).unwrap_or(first);
+    let last = (last + 1).min(s.len() - 1);
+    let points: Vec<(f64, f64)> = (first..=last)
+        .map(|i| ((omega[i] / (2.0 * PI)).log10(), (2.0 * PI * s[i].max(floor)).log10()))
         .collect();
     let (x0, x1) = (points.first()?.0, points.last()?.0);
     let (y0, y1) =

@@ -81,27 +81,30 @@ fn wire_canvas(frame: &mut Frame, area: Rect, app: &App, w: &Wireframe, mode: us
 }
 
 fn facts(m: &ModelView) -> Vec<Line<'static>> {
+    // The file name only: the project is in the status line.
+    let file = std::path::Path::new(&m.file)
+        .file_name()
+        .map_or_else(|| m.file.clone(), |f| f.to_string_lossy().into_owned());
     let mut v = vec![
-        Line::from(format!("file       {}", m.file)),
-        Line::from(format!("nodes      {}", m.nodes)),
+        Line::from(format!("file       {file}")),
+        Line::from(format!("nodes      {}  · free DOFs {}", m.nodes, m.free_dofs)),
         Line::from(format!("elements   {}", m.elements.iter().map(|(_, n)| n).sum::<usize>())),
     ];
     for (k, n) in &m.elements {
         v.push(Line::from(format!("  {k:<9}{n}")));
     }
-    v.push(Line::from(format!("free DOFs  {}", m.free_dofs)));
     v.push(Line::from(format!("supports   {} nodes, {} DOFs fixed", m.supported_nodes, m.fixed_dofs)));
-    v.push(Line::from("rigid-body mass"));
-    v.push(Line::from(format!("  x {} kg  y {} kg", num(m.total_mass[0]), num(m.total_mass[1]))));
-    v.push(Line::from(format!("  z {} kg", num(m.total_mass[2]))));
-    v.push(Line::from(format!(
-        "  rx {}  ry {}  rz {} kg·m²",
-        num(m.total_mass[3]),
-        num(m.total_mass[4]),
-        num(m.total_mass[5])
-    )));
+    let mass = m.total_mass.map(num);
+    v.push(Line::from(format!("mass x y z {} {} {} kg", mass[0], mass[1], mass[2])));
+    v.push(Line::from(format!("  rx {}  ry {} kg·m²", mass[3], mass[4])));
+    v.push(Line::from(format!("  rz {} kg·m²", mass[5])));
+    // Millimetres are enough for a position; round-off below that would read as -1.388e-17.
+    let mm = |x: f64| {
+        let r = (x * 1000.0).round() / 1000.0;
+        if r == 0.0 { "0".to_string() } else { format!("{r}") }
+    };
     let p = m.reference_point_m;
-    v.push(Line::from(format!("base point ({}, {}, {}) m", num(p[0]), num(p[1]), num(p[2]))));
+    v.push(Line::from(format!("base point ({}, {}, {}) m", mm(p[0]), mm(p[1]), mm(p[2]))));
     v
 }
 
@@ -111,11 +114,10 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
     let t = app.theme;
     let left_w = if area.width >= 120 { 48 } else { 36 };
     let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(0)]).areas(area);
-    let warn_h = if s.model.warnings.is_empty() {
-        3
-    } else {
-        (s.model.warnings.len() as u16 + 2).min(left.height / 3).max(3)
-    };
+    // Wrapped lines of the warnings (at most a third of the column).
+    let width = usize::from(left_w.saturating_sub(2)).max(1);
+    let lines: usize = s.model.warnings.iter().map(|w| w.chars().count().div_ceil(width).max(1)).sum();
+    let warn_h = (lines.max(1) as u16 + 2).min(left.height / 3).max(3);
     let [info, warn] = Layout::vertical([Constraint::Min(0), Constraint::Length(warn_h)]).areas(left);
     frame.render_widget(
         Paragraph::new(facts(&s.model)).wrap(Wrap { trim: false }).block(block(app, "Model")),

@@ -59,7 +59,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
         rows,
         [
             Constraint::Length(16),
-            Constraint::Length(14),
+            Constraint::Length(if area.width >= 100 { 24 } else { 14 }),
             Constraint::Length(8),
             Constraint::Length(7),
             Constraint::Length(11),

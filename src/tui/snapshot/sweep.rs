@@ -205,7 +205,8 @@ impl SweepView {
         Some(SweepGrid {
             x: axis(&self.columns),
             y: axis(&self.rows),
-            z_quantity: l.name.clone(),
+            // `E[max]` (the output is in the figure's title): the colour bar's label stays short.
+            z_quantity: l.name.split(' ').next().unwrap_or("value").to_string(),
             z_unit: l.unit.clone(),
             z: l.values.iter().map(|r| r.iter().map(|v| v.unwrap_or(f64::NAN)).collect()).collect(),
             design: Some((self.design.column_value, self.design.row_value)),
