@@ -653,3 +653,59 @@ fn e_on_the_sweep_screen_writes_the_heat_map_png() {
     let bytes = std::fs::read(&files[0]).expect("read the PNG");
     assert!(bytes.starts_with(b"\x89PNG"), "a PNG file");
 }
+
+/// A synthetic sweep result of `n` × `m` cells (value i + j / 100), design cell at `design`.
+fn synthetic_sweep(n: usize, m: usize, design: Option<[usize; 2]>) -> deckspec::project::sweep::SweepResult {
+    use deckspec::project::sweep::{DesignPoint, SweepAxis, SweepResult};
+    let values: Vec<Vec<Option<f64>>> =
+        (0..n).map(|i| (0..m).map(|j| Some(i as f64 + j as f64 / 100.0)).collect()).collect();
+    let hs: Vec<f64> = (0..n).map(|i| 0.5 + 0.5 * i as f64).collect();
+    let tp: Vec<f64> = (0..m).map(|j| 2.0 + 0.25 * j as f64).collect();
+    let d = design.unwrap_or([0, 0]);
+    SweepResult {
+        name: "big".into(),
+        case: "design sea, beam".into(),
+        kind: "hs_tp",
+        design: DesignPoint {
+            row_value: if design.is_some() { hs[d[0]] } else { 99.0 },
+            column_value: tp[d[1]],
+            index: design,
+        },
+        rows: SweepAxis { name: "hs_m", values: hs },
+        columns: SweepAxis { name: "tp_s", values: tp },
+        probability: None,
+        points: n * m,
+        overlap_percent: values,
+        worst_expected_max: Vec::new(),
+        expected_max: Vec::new(),
+        warnings: Vec::new(),
+    }
+}
+
+#[test]
+fn sweep_larger_than_the_screen_scrolls_to_the_selection() {
+    let mut snap = (*fixture()).clone();
+    snap.sweeps = vec![
+        deckspec::tui::snapshot::SweepView::new(&synthetic_sweep(30, 50, Some([3, 4]))),
+        deckspec::tui::snapshot::SweepView::new(&synthetic_sweep(1, 1, None)),
+    ];
+    let mut app = app_with(ColorMode::Sixteen, Arc::new(snap));
+    keys(&mut app, "6");
+    assert_eq!(app.sweep_cell(), Some([3, 4]));
+    let t = text(&render(&app, 80, 24));
+    assert!(t.contains("Hs [m] ↑ (1–") && t.contains("of 30)") && t.contains("of 50)"), "{t}");
+    // Far right and top: the selection stays in view (its value shown beside the map).
+    keys(&mut app, &"l".repeat(60));
+    keys(&mut app, "g");
+    assert_eq!(app.sweep_cell(), Some([29, 49]));
+    for (w, h) in [(80, 24), (160, 48)] {
+        let buf = render(&app, w, h);
+        assert!(map_cells(&buf, w).any(|(_, _, c)| c.bg == Color::Blue), "selected cell drawn at {w}×{h}");
+        assert!(text(&buf).contains("Hs 15 m · Tp 14.25 s"), "{}", text(&buf));
+    }
+    // A one-cell sweep whose design point is off the grid.
+    keys(&mut app, "S");
+    assert_eq!(app.sweep_cell(), Some([0, 0]));
+    let t = text(&render(&app, 80, 24));
+    assert!(t.contains("off the grid"), "{t}");
+}
