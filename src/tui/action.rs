@@ -19,7 +19,7 @@ pub enum Action {
     ScreenModes,
     /// Spectra screen (overlap)
     ScreenSpectra,
-    /// Response screen (PSD, maxima)
+    /// Response screen (PSD, max)
     ScreenResponse,
     /// Sweep screen (heat map)
     ScreenSweep,
@@ -149,7 +149,7 @@ impl Action {
             Action::ScreenModel => "Model screen (wireframe)",
             Action::ScreenModes => "Modes screen",
             Action::ScreenSpectra => "Spectra screen (overlap)",
-            Action::ScreenResponse => "Response screen (PSD, maxima)",
+            Action::ScreenResponse => "Response screen (PSD, max)",
             Action::ScreenSweep => "Sweep screen (heat map)",
             Action::ScreenLog => "Log screen",
             Action::NextScreen => "Next screen",
