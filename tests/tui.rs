@@ -679,6 +679,8 @@ fn synthetic_sweep(n: usize, m: usize, design: Option<[usize; 2]>) -> deckspec::
         worst_expected_max: Vec::new(),
         expected_max: Vec::new(),
         warnings: Vec::new(),
+        deck_kernels: 0,
+        convergence_checks: 0,
     }
 }
 

@@ -157,6 +157,8 @@ mod tests {
             worst_expected_max: Vec::new(),
             expected_max: Vec::new(),
             warnings: Vec::new(),
+            deck_kernels: 0,
+            convergence_checks: 0,
         }
     }
 
