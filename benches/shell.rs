@@ -128,7 +128,10 @@ fn main() -> anyhow::Result<()> {
         .flat_map(|e| deckspec::element::element_warnings(&model, e))
         .map(|d| d.to_string())
         .collect();
-    let opts = ModalOptions { eigen: EigenOptions { modes: 30, ..EigenOptions::default() }, reference: None };
+    // DECKSPEC_SHELL_BLOCK overrides the Lanczos block size.
+    let defaults = EigenOptions::default();
+    let block = std::env::var("DECKSPEC_SHELL_BLOCK").ok().and_then(|s| s.parse().ok()).unwrap_or(defaults.block);
+    let opts = ModalOptions { eigen: EigenOptions { modes: 30, block, ..defaults }, reference: None };
     let (mut totals, mut assemble, mut factor, mut solve, mut eig) = (vec![], vec![], vec![], vec![], vec![]);
     let mut last = None;
     for _ in 0..runs.max(1) {
