@@ -130,7 +130,8 @@ fn main() -> anyhow::Result<()> {
         .collect();
     // DECKSPEC_SHELL_BLOCK overrides the Lanczos block size.
     let defaults = EigenOptions::default();
-    let block = std::env::var("DECKSPEC_SHELL_BLOCK").ok().and_then(|s| s.parse().ok()).unwrap_or(defaults.block);
+    let block =
+        std::env::var("DECKSPEC_SHELL_BLOCK").ok().and_then(|s| s.parse().ok()).unwrap_or(defaults.block);
     let opts = ModalOptions { eigen: EigenOptions { modes: 30, block, ..defaults }, reference: None };
     let (mut totals, mut assemble, mut factor, mut solve, mut eig) = (vec![], vec![], vec![], vec![], vec![]);
     let mut last = None;

@@ -140,7 +140,17 @@ pub fn vanmarcke_peak_factor(n: f64, delta: f64) -> Result<(f64, f64), String> {
     if !(n.is_finite() && n > 1.0) {
         return Err(too_few(n));
     }
-    Ok(moments_from_cdf(|r| vanmarcke_cdf(r, n, delta), n))
+    // δ^1.2 once, not at each of the 4,001 quadrature points (same values as vanmarcke_cdf)
+    let c = (PI / 2.0).sqrt() * delta.clamp(0.0, 1.0).powf(1.2);
+    let cdf = |r: f64| {
+        if r <= 0.0 {
+            return 0.0;
+        }
+        let num = -(-c * r).exp_m1();
+        let den = (0.5 * r * r).exp_m1();
+        (-n * num / den).exp()
+    };
+    Ok(moments_from_cdf(cdf, n))
 }
 
 /// Peak factor of Vanmarcke's distribution not exceeded with probability `p` (bisection).

@@ -281,8 +281,16 @@ pub fn deck_matrix_at(deck: &DeckPsd, omega: f64, policy: CoveragePolicy) -> [[C
     let (w0, w1) = (deck.omega[i], deck.omega[i + 1]);
     let (a, b) = (&deck.s[i], &deck.s[i + 1]);
     let mut auto = [0.0; 6];
+    // the log-frequency fraction is common to the six auto-spectra (same value as
+    // `interp_loglog` computes for each)
+    let t_log = (w0 > 0.0).then(|| (omega / w0).ln() / (w1 / w0).ln());
     for k in 0..6 {
-        auto[k] = interp_loglog(w0, a[k][k].re, w1, b[k][k].re, omega).max(0.0);
+        let (y0, y1) = (a[k][k].re, b[k][k].re);
+        auto[k] = match t_log {
+            Some(tl) if y0 > 0.0 && y1 > 0.0 => (y0.ln() + tl * (y1 / y0).ln()).exp(),
+            _ => interp_loglog(w0, y0, w1, y1, omega),
+        }
+        .max(0.0);
     }
     let coh = |m: &[[Complex64; 6]; 6], p: usize, q: usize| {
         let d = (m[p][p].re * m[q][q].re).sqrt();
