@@ -106,6 +106,32 @@ fn shear_building_lanczos_matches_closed_form() {
 }
 
 #[test]
+fn lanczos_with_restarts_and_with_early_stop_keeps_the_closed_form() {
+    // The same 400-storey chain through the solver's two ends: a basis of only 30 + 2 blocks
+    // must restart thickly (and may grow by blocks first), the default basis is stopped by
+    // the per-block convergence test before it is full. Both to 1e-9 (see above).
+    let n = 400;
+    let (model, mats) = chain(n, 1000.0, 1e6, false);
+    for subspace in [Some(46), None] {
+        let opts = EigenOptions { modes: 30, dense_limit: 0, subspace, ..EigenOptions::default() };
+        let modes = solve(&model, &mats, &opts);
+        for j in 0..30 {
+            let f = modes.omega(j) / (2.0 * std::f64::consts::PI);
+            let exact = shear_building_hz(n, 1000.0, 1e6, j + 1);
+            assert!((f - exact).abs() <= 1e-9 * exact, "{subspace:?}: mode {}: {f} vs {exact}", j + 1);
+        }
+        let s = modes.stats;
+        if subspace.is_some() {
+            assert!(s.restarts > 0, "a 46-column basis cannot hold 30 converged modes: {s:?}");
+        } else {
+            // default basis max(6·30 + 4·8, 30 + 8·8) = 212 columns
+            assert_eq!(s.restarts, 0, "{s:?}");
+            assert!(s.block_solves * opts.block < 212, "stopped only when full: {s:?}");
+        }
+    }
+}
+
+#[test]
 fn seven_fold_repeated_eigenvalue_comes_out_seven_times() {
     // VERIFICATION B16: seven identical, uncoupled oscillators (each a 1-storey building on
     // the same base) plus a long chain so that the sparse path is taken. ω² = k/m = 10 (between the chain's 5th and 6th).
