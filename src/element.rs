@@ -40,15 +40,22 @@ use transform::element_error;
 /// element order), with the model's mass formulation. Dispatches on the element type; the
 /// property must be of the matching kind.
 pub fn element_matrices(model: &Model, e: ElemIdx) -> Result<ElementMatrices, ModelError> {
+    element_matrices_in(model, e, model.size())
+}
+
+/// [`element_matrices`] with the model's length scale ([`Model::size`], the reference of the
+/// zero-length check) computed once by the caller: the loops over all elements use this, as
+/// the bounding box is a pass over every node.
+pub fn element_matrices_in(model: &Model, e: ElemIdx, size: f64) -> Result<ElementMatrices, ModelError> {
     let el = model
         .elements
         .get(e)
         .ok_or_else(|| ModelError::new(None, None, format!("element index {e} is out of range")))?;
     let lumped = model.mass_formulation == MassFormulation::Lumped;
     match el.kind {
-        ElementType::B31 => beam_element(model, e, BeamTheory::Timoshenko, lumped),
-        ElementType::B33 => beam_element(model, e, BeamTheory::EulerBernoulli, lumped),
-        ElementType::T3D2 => truss_element(model, e, lumped),
+        ElementType::B31 => beam_element(model, e, BeamTheory::Timoshenko, lumped, size),
+        ElementType::B33 => beam_element(model, e, BeamTheory::EulerBernoulli, lumped, size),
+        ElementType::T3D2 => truss_element(model, e, lumped, size),
         ElementType::Mass => mass_element(model, e),
         ElementType::Spring1 | ElementType::Spring2 => spring_element(model, e),
         ElementType::S4 | ElementType::S4R | ElementType::S3 => shell_element(model, e, lumped),
@@ -146,6 +153,7 @@ fn beam_element(
     e: ElemIdx,
     theory: BeamTheory,
     lumped: bool,
+    size: f64,
 ) -> Result<ElementMatrices, ModelError> {
     let el = &model.elements[e];
     let (material, shape, n1, loc) = match property(model, el, "a *BEAM SECTION")? {
@@ -162,7 +170,7 @@ fn beam_element(
             msg,
         )
     })?;
-    let frame = transform::beam_frame(model, e, n1)?;
+    let frame = transform::beam_frame_in(model, e, n1, size)?;
     let sigma = el.prestress.unwrap_or(0.0);
     if !sigma.is_finite() {
         return Err(element_error(el, format!("initial stress σ₀ = {sigma} Pa must be finite")));
@@ -225,7 +233,7 @@ pub fn shell_stress_operator(model: &Model, e: ElemIdx) -> Result<DMatrix<f64>, 
     result.map_err(|err| element_error(el, err.to_string()))
 }
 
-fn truss_element(model: &Model, e: ElemIdx, lumped: bool) -> Result<ElementMatrices, ModelError> {
+fn truss_element(model: &Model, e: ElemIdx, lumped: bool, size: f64) -> Result<ElementMatrices, ModelError> {
     let el = &model.elements[e];
     let (material, area, cable, loc) = match property(model, el, "a *SOLID SECTION with an area")? {
         Property::Truss { material, area, cable, loc } => (*material, *area, *cable, loc),
@@ -251,7 +259,7 @@ fn truss_element(model: &Model, e: ElemIdx, lumped: bool) -> Result<ElementMatri
             format!("cable without pretension (T = {tension} N); a cable needs T > 0 in a modal step"),
         ));
     }
-    let axis = transform::element_axis(model, e)?;
+    let axis = transform::element_axis_in(model, e, size)?;
     let k = truss::truss_stiffness(&axis.t, axis.length, young * area, tension);
     let m = truss::truss_mass(density * area * axis.length, lumped);
     Ok(ElementMatrices { k: to_dynamic(&k), m: to_dynamic(&m) })

@@ -178,9 +178,10 @@ impl ModalAnalysis {
 pub fn analyse(model: &Model, opts: &ModalOptions) -> Result<ModalAnalysis, AnalysisError> {
     use rayon::prelude::*;
     let t0 = Instant::now();
+    let size = model.size();
     let elems = (0..model.elements.len())
         .into_par_iter()
-        .map(|e| crate::element::element_matrices(model, e))
+        .map(|e| crate::element::element_matrices_in(model, e, size))
         .collect::<Result<Vec<_>, _>>()?;
     let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
     let mut analysis = ModalAnalysis::from_elements(model, &elems, opts, timing)?;

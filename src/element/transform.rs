@@ -90,13 +90,18 @@ pub(crate) fn element_nodes(model: &Model, e: ElemIdx) -> Result<(&Element, Vec<
 
 /// Axis and length of a two-node element; zero length (relative to the model size) is an error.
 pub fn element_axis(model: &Model, e: ElemIdx) -> Result<Axis, ModelError> {
+    element_axis_in(model, e, model.size())
+}
+
+/// [`element_axis`] with the model's length scale [`Model::size`] given.
+pub fn element_axis_in(model: &Model, e: ElemIdx, size: f64) -> Result<Axis, ModelError> {
     let (el, xyz) = element_nodes(model, e)?;
     if xyz.len() != 2 {
         return Err(element_error(el, format!("{} is not a two-node line element", el.kind.name())));
     }
     let d = xyz[1] - xyz[0];
     let length = d.norm();
-    let tol = ZERO_LENGTH_REL_TOL * model.size();
+    let tol = ZERO_LENGTH_REL_TOL * size;
     if length <= tol {
         let id = |k: usize| model.nodes[el.nodes[k]].id;
         return Err(element_error(
@@ -114,7 +119,12 @@ pub fn element_axis(model: &Model, e: ElemIdx) -> Result<Axis, ModelError> {
 
 /// Local frame of a beam from its nodes and the orientation vector n1 (global axes).
 pub fn beam_frame(model: &Model, e: ElemIdx, n1: [f64; 3]) -> Result<Frame, ModelError> {
-    let axis = element_axis(model, e)?;
+    beam_frame_in(model, e, n1, model.size())
+}
+
+/// [`beam_frame`] with the model's length scale [`Model::size`] given.
+pub fn beam_frame_in(model: &Model, e: ElemIdx, n1: [f64; 3], size: f64) -> Result<Frame, ModelError> {
+    let axis = element_axis_in(model, e, size)?;
     let el = &model.elements[e];
     let given = Vector3::from(n1);
     let fmt_v = |v: &Vector3<f64>| format!("({}, {}, {})", v[0], v[1], v[2]);

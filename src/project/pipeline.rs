@@ -340,9 +340,10 @@ pub fn modes_stage(project: &Project, model: &Model) -> Result<ModalAnalysis, Pr
 /// Element matrices of every element of `model` (in parallel).
 fn all_element_matrices(model: &Model) -> Result<Vec<crate::element::ElementMatrices>, ProjectError> {
     use rayon::prelude::*;
+    let size = model.size();
     (0..model.elements.len())
         .into_par_iter()
-        .map(|e| crate::element::element_matrices(model, e))
+        .map(|e| crate::element::element_matrices_in(model, e, size))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| ProjectError::Input(e.to_string()))
 }
