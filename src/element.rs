@@ -180,9 +180,8 @@ fn beam_element(
     Ok(ElementMatrices { k: to_dynamic(&k), m: to_dynamic(&m) })
 }
 
-/// S4/S4R (MITC4) and S3 (MITC3) flat shells with their `*SHELL SECTION`.
-fn shell_element(model: &Model, e: ElemIdx, lumped: bool) -> Result<ElementMatrices, ModelError> {
-    let (el, xyz) = transform::element_nodes(model, e)?;
+/// Thickness, offset and material constants of a shell's `*SHELL SECTION`.
+fn shell_section(model: &Model, el: &Element) -> Result<(f64, f64, shell::ShellMaterial), ModelError> {
     let (material, thickness, offset) = match property(model, el, "a *SHELL SECTION")? {
         Property::Shell { material, thickness, offset, .. } => (*material, *thickness, *offset),
         other => return Err(wrong_property(el, "a *SHELL SECTION", other)),
@@ -192,6 +191,13 @@ fn shell_element(model: &Model, e: ElemIdx, lumped: bool) -> Result<ElementMatri
         poisson: constant(model, el, material, Constant::Poisson)?,
         density: constant(model, el, material, Constant::Density)?,
     };
+    Ok((thickness, offset, mat))
+}
+
+/// S4/S4R (MITC4) and S3 (MITC3) flat shells with their `*SHELL SECTION`.
+fn shell_element(model: &Model, e: ElemIdx, lumped: bool) -> Result<ElementMatrices, ModelError> {
+    let (el, xyz) = transform::element_nodes(model, e)?;
+    let (thickness, offset, mat) = shell_section(model, el)?;
     let p = |i: usize| [xyz[i].x, xyz[i].y, xyz[i].z];
     let result = if el.kind == ElementType::S3 {
         shell::tri3_offset(&[p(0), p(1), p(2)], thickness, offset, &mat)
@@ -215,15 +221,7 @@ pub fn shell_stress_operator(model: &Model, e: ElemIdx) -> Result<DMatrix<f64>, 
             format!("shell stresses need a shell element, not {}", el.kind.name()),
         ));
     }
-    let (material, thickness, offset) = match property(model, el, "a *SHELL SECTION")? {
-        Property::Shell { material, thickness, offset, .. } => (*material, *thickness, *offset),
-        other => return Err(wrong_property(el, "a *SHELL SECTION", other)),
-    };
-    let mat = shell::ShellMaterial {
-        young: constant(model, el, material, Constant::Young)?,
-        poisson: constant(model, el, material, Constant::Poisson)?,
-        density: constant(model, el, material, Constant::Density)?,
-    };
+    let (thickness, offset, mat) = shell_section(model, el)?;
     let p = |i: usize| [xyz[i].x, xyz[i].y, xyz[i].z];
     let result = if el.kind == ElementType::S3 {
         shell::tri3_stress_operator(&[p(0), p(1), p(2)], thickness, offset, &mat)

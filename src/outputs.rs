@@ -183,19 +183,11 @@ pub fn element_forces(
     let v = analysis.modes.len();
     // global end forces per mode: f = K_e u_e, u_e the mode's element DOFs
     let ndof = mat.k.nrows();
-    let map: Vec<Vec<(usize, f64)>> = el
-        .nodes
-        .iter()
-        .flat_map(|&n| Dof::ALL.iter().map(move |&d| (n, d)))
-        .map(|(n, d)| analysis.topology.combination(n, d))
-        .collect();
+    let modal_u = element_modal_displacements(analysis, el);
     let names = ["N", "V1", "V2", "T", "M1", "M2"];
     let mut out: Vec<Vec<f64>> = vec![vec![0.0; v]; 12];
     for rho in 0..v {
-        let u: Vec<f64> = map
-            .iter()
-            .map(|comb| comb.iter().map(|&(i, c)| c * analysis.modes.phi[(i, rho)]).sum())
-            .collect();
+        let u = &modal_u[rho];
         let f: Vec<f64> = (0..ndof).map(|a| (0..ndof).map(|b| mat.k[(a, b)] * u[b]).sum()).collect();
         for end in 0..2 {
             let sign = if end == 0 { -1.0 } else { 1.0 };
@@ -235,6 +227,23 @@ pub fn element_forces(
         .collect())
 }
 
+/// Per mode, the element's global DOF vector (6 per node, nodes in element order) of the
+/// mode shape: u_e = Σ c·φ_i over each DOF's combination of free DOFs (constrained and
+/// dependent DOFs included).
+fn element_modal_displacements(analysis: &ModalAnalysis, el: &crate::model::Element) -> Vec<Vec<f64>> {
+    let map: Vec<Vec<(usize, f64)>> = el
+        .nodes
+        .iter()
+        .flat_map(|&n| Dof::ALL.iter().map(move |&d| (n, d)))
+        .map(|(n, d)| analysis.topology.combination(n, d))
+        .collect();
+    (0..analysis.modes.len())
+        .map(|rho| {
+            map.iter().map(|comb| comb.iter().map(|&(i, c)| c * analysis.modes.phi[(i, rho)]).sum()).collect()
+        })
+        .collect()
+}
+
 /// Shell stresses at the centroid of shell element `e`: nine outputs `element E bottom sxx`,
 /// `… bottom syy`, `… bottom txy`, then `mid …`, `top …` (Pa, element frame; see
 /// [`crate::element::shell::stress`]).
@@ -246,19 +255,11 @@ pub fn shell_stresses(
     use crate::element::shell::stress::{COMPONENTS, SURFACES};
     let s = crate::element::shell_stress_operator(model, e)?;
     let el = &model.elements[e];
-    let map: Vec<Vec<(usize, f64)>> = el
-        .nodes
-        .iter()
-        .flat_map(|&n| Dof::ALL.iter().map(move |&d| (n, d)))
-        .map(|(n, d)| analysis.topology.combination(n, d))
-        .collect();
+    let modal_u = element_modal_displacements(analysis, el);
     let v = analysis.modes.len();
     let mut out: Vec<Vec<f64>> = vec![vec![0.0; v]; 9];
     for rho in 0..v {
-        let u: Vec<f64> = map
-            .iter()
-            .map(|comb| comb.iter().map(|&(i, c)| c * analysis.modes.phi[(i, rho)]).sum())
-            .collect();
+        let u = &modal_u[rho];
         for (r, o) in out.iter_mut().enumerate() {
             o[rho] = (0..u.len()).map(|j| s[(r, j)] * u[j]).sum();
         }

@@ -94,6 +94,11 @@ fn gemm(dst: MatMut<'_, f64>, a: MatRef<'_, f64>, b: MatRef<'_, f64>) {
     matmul(dst, Accum::Replace, a, b, 1.0, Par::Seq);
 }
 
+/// dst ← dst − a·b (single-threaded).
+fn gemm_sub(dst: MatMut<'_, f64>, a: MatRef<'_, f64>, b: MatRef<'_, f64>) {
+    matmul(dst, Accum::Add, a, b, -1.0, Par::Seq);
+}
+
 /// Lowest `nev` eigenpairs by shift-invert block Lanczos.
 ///
 /// The basis grows block by block. After each new block the Ritz pairs of the basis
@@ -219,7 +224,7 @@ pub(super) fn solve(
             // (MV)ᵀz, computed as zᵀ(MV): the wide product streams the basis once
             let to = Instant::now();
             let mut hrow = Mat::<f64>::zeros(added, len);
-            matmul(hrow.as_mut(), Accum::Replace, z.transpose(), basis.mv.subcols(0, len), 1.0, Par::Seq);
+            gemm(hrow.as_mut(), z.transpose(), basis.mv.subcols(0, len));
             stats.orth_s += to.elapsed().as_secs_f64();
             for c in 0..added {
                 for i in 0..len {
@@ -524,16 +529,9 @@ fn append_orthonormal(
             let mut ct = coef_t.submatrix_mut(0, 0, w, len);
             match pre_coef_t.take() {
                 Some(c) => ct.copy_from(c.submatrix(0, 0, w, len)),
-                None => matmul(
-                    ct.as_mut(),
-                    Accum::Replace,
-                    x.as_ref().transpose(),
-                    basis.mv.subcols(0, len),
-                    1.0,
-                    Par::Seq,
-                ),
+                None => gemm(ct.as_mut(), x.as_ref().transpose(), basis.mv.subcols(0, len)),
             }
-            matmul(x.as_mut(), Accum::Add, basis.v.subcols(0, len), ct.as_ref().transpose(), -1.0, Par::Seq);
+            gemm_sub(x.as_mut(), basis.v.subcols(0, len), ct.as_ref().transpose());
             sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());
             // One pass leaves x' = x − V C orthogonal to the basis up to about ε‖x‖_M/‖x'‖_M
             // (‖x‖²_M = ‖C‖² + ‖x'‖²_M); a second pass is needed only where the pass
@@ -552,30 +550,9 @@ fn append_orthonormal(
             });
             if cancelled {
                 *second_passes += 1;
-                matmul(
-                    ct.as_mut(),
-                    Accum::Replace,
-                    x.as_ref().transpose(),
-                    basis.mv.subcols(0, len),
-                    1.0,
-                    Par::Seq,
-                );
-                matmul(
-                    x.as_mut(),
-                    Accum::Add,
-                    basis.v.subcols(0, len),
-                    ct.as_ref().transpose(),
-                    -1.0,
-                    Par::Seq,
-                );
-                matmul(
-                    mx.as_mut(),
-                    Accum::Add,
-                    basis.mv.subcols(0, len),
-                    ct.as_ref().transpose(),
-                    -1.0,
-                    Par::Seq,
-                );
+                gemm(ct.as_mut(), x.as_ref().transpose(), basis.mv.subcols(0, len));
+                gemm_sub(x.as_mut(), basis.v.subcols(0, len), ct.as_ref().transpose());
+                gemm_sub(mx.as_mut(), basis.mv.subcols(0, len), ct.as_ref().transpose());
             }
         } else {
             sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());

@@ -119,6 +119,35 @@ pub fn validate(h: f64, mat: &ShellMaterial) -> Result<(), ShellError> {
     Ok(())
 }
 
+/// [`validate`], and a finite mid-surface offset.
+fn validate_section(h: f64, offset: f64, mat: &ShellMaterial) -> Result<(), ShellError> {
+    validate(h, mat)?;
+    if !offset.is_finite() {
+        return Err(ShellError::Offset(offset));
+    }
+    Ok(())
+}
+
+/// Membrane (ε = [u,x; v,y; u,y + v,x]) and bending (κ = [θy,x; −θx,y; θy,y − θx,x]) strain
+/// rows of node `i` (6 DOFs per node: u v w θx θy θz) from its shape-function derivatives.
+fn fill_node_b<const C: usize>(
+    bm: &mut nalgebra::SMatrix<f64, 3, C>,
+    bb: &mut nalgebra::SMatrix<f64, 3, C>,
+    i: usize,
+    dx: f64,
+    dy: f64,
+) {
+    let o = 6 * i;
+    bm[(0, o)] = dx;
+    bm[(1, o + 1)] = dy;
+    bm[(2, o)] = dy;
+    bm[(2, o + 1)] = dx;
+    bb[(0, o + 4)] = dx;
+    bb[(1, o + 3)] = -dy;
+    bb[(2, o + 4)] = dy;
+    bb[(2, o + 3)] = -dx;
+}
+
 fn check_coords<const N: usize>(xyz: &[[f64; 3]; N]) -> Result<(), ShellError> {
     for (i, p) in xyz.iter().enumerate() {
         if p.iter().any(|c| !c.is_finite()) {
@@ -147,10 +176,7 @@ pub fn quad4_offset(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<ElementMatrices, ShellError> {
-    validate(h, mat)?;
-    if !offset.is_finite() {
-        return Err(ShellError::Offset(offset));
-    }
+    validate_section(h, offset, mat)?;
     check_coords(xyz)?;
     let frame = quad_frame(xyz)?;
     if frame.warp > quality::QUAD_WARP_ERROR {
@@ -174,10 +200,7 @@ pub fn tri3_offset(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<ElementMatrices, ShellError> {
-    validate(h, mat)?;
-    if !offset.is_finite() {
-        return Err(ShellError::Offset(offset));
-    }
+    validate_section(h, offset, mat)?;
     check_coords(xyz)?;
     let frame = tri_frame(xyz)?;
     let (k, m) = mitc3::local_matrices(&frame, h, mat);

@@ -213,6 +213,23 @@ fn output_elements(model: &Model, o: &OutputSpec) -> Result<Vec<crate::model::El
     }
 }
 
+/// The elements of an element output, each passed by `check` (its message is prefixed with
+/// the output's place and name).
+fn checked_output_elements(
+    project: &Project,
+    model: &Model,
+    o: &OutputSpec,
+    check: impl Fn(&crate::model::Element) -> Result<(), String>,
+) -> Result<Vec<crate::model::ElemIdx>, ProjectError> {
+    let at =
+        |msg: String| ProjectError::Input(format!("{}: [[output]] \"{}\": {msg}", project.at(o.loc), o.name));
+    let elements = output_elements(model, o).map_err(at)?;
+    for &e in &elements {
+        check(&model.elements[e]).map_err(at)?;
+    }
+    Ok(elements)
+}
+
 /// The elements of a `section_force` output, checked: they exist, and are beams or trusses
 /// (a truss has only the axial force `n`).
 pub fn section_force_elements(
@@ -221,32 +238,25 @@ pub fn section_force_elements(
     o: &OutputSpec,
 ) -> Result<Vec<crate::model::ElemIdx>, ProjectError> {
     use crate::model::ElementType;
-    let at =
-        |msg: String| ProjectError::Input(format!("{}: [[output]] \"{}\": {msg}", project.at(o.loc), o.name));
-    let elements = output_elements(model, o).map_err(at)?;
-    for &e in &elements {
-        let el = &model.elements[e];
-        match el.kind {
-            ElementType::B31 | ElementType::B33 => {}
-            ElementType::T3D2 => {
-                if o.components_given && o.components.iter().any(|c| *c != SectionComponent::N) {
-                    return Err(at(format!(
-                        "element {} is a truss (T3D2): it carries only the axial force, component = \"n\"",
-                        el.id.0
-                    )));
-                }
-            }
-            other => {
-                return Err(at(format!(
-                    "element {} is {}: section forces are available for beams (B31, B33) and trusses (T3D2); \
-                     shell results are stresses",
-                    el.id.0,
-                    other.name()
-                )));
+    checked_output_elements(project, model, o, |el| match el.kind {
+        ElementType::B31 | ElementType::B33 => Ok(()),
+        ElementType::T3D2 => {
+            if o.components_given && o.components.iter().any(|c| *c != SectionComponent::N) {
+                Err(format!(
+                    "element {} is a truss (T3D2): it carries only the axial force, component = \"n\"",
+                    el.id.0
+                ))
+            } else {
+                Ok(())
             }
         }
-    }
-    Ok(elements)
+        other => Err(format!(
+            "element {} is {}: section forces are available for beams (B31, B33) and trusses (T3D2); \
+             shell results are stresses",
+            el.id.0,
+            other.name()
+        )),
+    })
 }
 
 /// The elements of a `shell_stress` output, checked: they exist and are shells.
@@ -256,21 +266,18 @@ pub fn shell_stress_elements(
     o: &OutputSpec,
 ) -> Result<Vec<crate::model::ElemIdx>, ProjectError> {
     use crate::model::ElementType;
-    let at =
-        |msg: String| ProjectError::Input(format!("{}: [[output]] \"{}\": {msg}", project.at(o.loc), o.name));
-    let elements = output_elements(model, o).map_err(at)?;
-    for &e in &elements {
-        let el = &model.elements[e];
-        if !matches!(el.kind, ElementType::S4 | ElementType::S4R | ElementType::S3) {
-            return Err(at(format!(
+    checked_output_elements(project, model, o, |el| {
+        if matches!(el.kind, ElementType::S4 | ElementType::S4R | ElementType::S3) {
+            Ok(())
+        } else {
+            Err(format!(
                 "element {} is {}: shell stresses are available for shells (S4, S4R, S3); beams and \
                  trusses give section forces (quantity = \"section_force\")",
                 el.id.0,
                 el.kind.name()
-            )));
+            ))
         }
-    }
-    Ok(elements)
+    })
 }
 
 /// The shell-stress outputs of one `[[output]]`: per element the nine centroid stresses, named

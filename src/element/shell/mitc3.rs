@@ -12,7 +12,7 @@
 use nalgebra::{DMatrix, Matrix2, SMatrix, SVector};
 
 use super::frame::LocalFrame;
-use super::{DRILL_ALPHA, SHEAR_FACTOR, ShellMaterial, plane_stress};
+use super::{DRILL_ALPHA, SHEAR_FACTOR, ShellMaterial, fill_node_b, plane_stress};
 
 type Row18 = SVector<f64, 18>;
 
@@ -133,15 +133,7 @@ pub(super) fn strain(frame: &LocalFrame) -> (SMatrix<f64, 3, 18>, SMatrix<f64, 3
     for i in 0..3 {
         let dx = jinv[(0, 0)] * dnr[i] + jinv[(0, 1)] * dns[i];
         let dy = jinv[(1, 0)] * dnr[i] + jinv[(1, 1)] * dns[i];
-        let o = 6 * i;
-        bm[(0, o)] = dx;
-        bm[(1, o + 1)] = dy;
-        bm[(2, o)] = dy;
-        bm[(2, o + 1)] = dx;
-        bb[(0, o + 4)] = dx;
-        bb[(1, o + 3)] = -dy;
-        bb[(2, o + 4)] = dy;
-        bb[(2, o + 3)] = -dx;
+        fill_node_b(&mut bm, &mut bb, i, dx, dy);
     }
     (bm, bb)
 }

@@ -12,7 +12,7 @@
 use nalgebra::{DMatrix, Matrix2, SMatrix, SVector};
 
 use super::frame::LocalFrame;
-use super::{DRILL_ALPHA, SHEAR_FACTOR, ShellError, ShellMaterial, plane_stress};
+use super::{DRILL_ALPHA, SHEAR_FACTOR, ShellError, ShellMaterial, fill_node_b, plane_stress};
 
 const XI: [f64; 4] = [-1.0, 1.0, 1.0, -1.0];
 const ETA: [f64; 4] = [-1.0, -1.0, 1.0, 1.0];
@@ -154,15 +154,7 @@ pub(super) fn centroid_strain(
     for i in 0..4 {
         let dx = jinv[(0, 0)] * dxi[i] + jinv[(0, 1)] * deta[i];
         let dy = jinv[(1, 0)] * dxi[i] + jinv[(1, 1)] * deta[i];
-        let o = 6 * i;
-        bm[(0, o)] = dx;
-        bm[(1, o + 1)] = dy;
-        bm[(2, o)] = dy;
-        bm[(2, o + 1)] = dx;
-        bb[(0, o + 4)] = dx;
-        bb[(1, o + 3)] = -dy;
-        bb[(2, o + 4)] = dy;
-        bb[(2, o + 3)] = -dx;
+        fill_node_b(&mut bm, &mut bb, i, dx, dy);
     }
     Ok((bm, bb))
 }

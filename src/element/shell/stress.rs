@@ -21,7 +21,7 @@
 
 use nalgebra::{DMatrix, SMatrix};
 
-use super::{ShellError, ShellMaterial, mitc3, mitc4, plane_stress, quad_frame, tri_frame, validate};
+use super::{ShellError, ShellMaterial, mitc3, mitc4, plane_stress, quad_frame, tri_frame, validate_section};
 
 /// Through-thickness positions of the recovered stresses, in output order.
 pub const SURFACES: [&str; 3] = ["bottom", "mid", "top"];
@@ -56,10 +56,7 @@ pub fn quad4_stress_operator(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<DMatrix<f64>, ShellError> {
-    validate(h, mat)?;
-    if !offset.is_finite() {
-        return Err(ShellError::Offset(offset));
-    }
+    validate_section(h, offset, mat)?;
     let frame = quad_frame(xyz)?;
     let (bm, bb) = mitc4::centroid_strain(&frame)?;
     Ok(operator(&bm, &bb, &frame.transform(offset * h), h, mat))
@@ -72,10 +69,7 @@ pub fn tri3_stress_operator(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<DMatrix<f64>, ShellError> {
-    validate(h, mat)?;
-    if !offset.is_finite() {
-        return Err(ShellError::Offset(offset));
-    }
+    validate_section(h, offset, mat)?;
     let frame = tri_frame(xyz)?;
     let (bm, bb) = mitc3::strain(&frame);
     Ok(operator(&bm, &bb, &frame.transform(offset * h), h, mat))
