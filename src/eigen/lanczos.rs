@@ -148,11 +148,11 @@ pub(super) fn solve(
     let mut block = start_block;
     let max_restarts = 60;
     // Projected operator H = Vᵀ M Op V = (MV)ᵀ W, filled block column by block column as the
-    // images W are computed (the same products orthogonalise the next block) and mirrored:
-    // Op is M-self-adjoint, so H is symmetric.
+    // images W are orthogonalised (their coefficients against the basis are H's entries) and
+    // mirrored: Op is M-self-adjoint, so H is symmetric.
     let mut h = Mat::<f64>::zeros(cap_limit, cap_limit);
-    // (MV)ᵀ·block when `block` is the Op image of the last appended columns.
-    let mut pre_coef: Option<Mat<f64>> = None;
+    // The basis columns (start, count) whose Op image `block` is, when it is one.
+    let mut image_of: Option<(usize, usize)> = None;
     // Relative Ritz residuals of the wanted pairs at the previous explicit check.
     let mut previous_ratios: Vec<f64> = Vec::new();
     // Ritz vectors of the wanted pairs and the restart block, their M and Op images.
@@ -166,16 +166,26 @@ pub(super) fn solve(
         while basis.len < cap {
             let take = b.min(cap - basis.len);
             let prev = basis.len;
-            let is_image = pre_coef.is_some();
+            let image = image_of.take();
             let to = Instant::now();
-            let (added, gram) =
-                append_orthonormal(&mass, &mut basis, &block, pre_coef.take(), take, &mut scratch, &mut rng);
+            // the image of block j couples to blocks j − 1 and j in the recurrence
+            let local_from = image.map(|(s, _)| s.saturating_sub(b));
+            let Appended { added, gram, coef } =
+                append_orthonormal(&mass, &mut basis, &block, local_from, take, &mut scratch, &mut rng);
             stats.orth_s += to.elapsed().as_secs_f64();
+            if let Some((s, k)) = image {
+                for c in 0..k {
+                    for i in 0..prev {
+                        h[(i, s + c)] = coef[(c, i)];
+                        h[(s + c, i)] = coef[(c, i)];
+                    }
+                }
+            }
             if added == 0 {
                 break; // the whole space is spanned
             }
             // Cheap test of the basis before this block (see above), then the explicit one.
-            if let Some(g) = gram.filter(|_| is_image && prev >= nev + b && prev >= next_explicit) {
+            if let Some(g) = gram.filter(|_| image.is_some() && prev >= nev + b && prev >= next_explicit) {
                 let tr = Instant::now();
                 let rr = rayleigh_ritz(&h, prev);
                 let last = prev - block.ncols();
@@ -220,24 +230,23 @@ pub(super) fn solve(
             stats.op_s += ts.elapsed().as_secs_f64();
             stats.block_solves += 1;
             basis.w.subcols_mut(start, added).copy_from(&z);
-            let len = basis.len;
-            // (MV)ᵀz, computed as zᵀ(MV): the wide product streams the basis once
-            let to = Instant::now();
-            let mut hrow = Mat::<f64>::zeros(added, len);
-            gemm(hrow.as_mut(), z.transpose(), basis.mv.subcols(0, len));
-            stats.orth_s += to.elapsed().as_secs_f64();
-            for c in 0..added {
-                for i in 0..len {
-                    h[(i, start + c)] = hrow[(c, i)];
-                    h[(start + c, i)] = hrow[(c, i)];
-                }
-            }
-            pre_coef = Some(hrow);
+            image_of = Some((start, added));
             block = z;
         }
         let tr = Instant::now();
         // Rayleigh–Ritz on the whole basis, with explicit residuals.
         let m = basis.len;
+        if let Some((s, k)) = image_of {
+            // the last block's columns of H, which no append has filled yet
+            let mut hrow = Mat::<f64>::zeros(k, m);
+            gemm(hrow.as_mut(), block.transpose(), basis.mv.subcols(0, m));
+            for c in 0..k {
+                for i in 0..m {
+                    h[(i, s + c)] = hrow[(c, i)];
+                    h[(s + c, i)] = hrow[(c, i)];
+                }
+            }
+        }
         let rr = rayleigh_ritz(&h, m);
         let check = explicit_check(&mass, &basis, &rr, m, nev, kr_max, opts, &mut ritz, &mut previous_ratios);
         let converged = match check {
@@ -250,17 +259,17 @@ pub(super) fn solve(
                 if basis.len == cap && cap < cap_limit && worst <= 1e3 * opts.tol {
                     cap = (cap + 2 * b).min(cap_limit);
                     stats.ritz_s += tr.elapsed().as_secs_f64();
-                    continue; // `block` and `pre_coef` still hold the last image
+                    continue; // `block` and `image_of` still hold the last image
                 }
                 converged
             }
         };
-        pre_coef = None;
         if stats.restarts >= max_restarts {
             return Err(EigenError::NoConvergence { converged, wanted: nev, restarts: stats.restarts });
         }
         stats.restarts += 1;
         next_explicit = 0;
+        image_of = None;
         // Thick restart: keep the best `keep` Ritz vectors with their M images (MV·Y) and exact
         // Op images (θu + r), and continue the Krylov space from the residual block of the
         // first unconverged ones.
@@ -481,39 +490,56 @@ fn max_columns(n: usize) -> usize {
     (1.5e9 / (24.0 * n.max(1) as f64)) as usize
 }
 
+/// What [`append_orthonormal`] appended.
+struct Appended {
+    /// Columns appended.
+    added: usize,
+    /// Gram matrix XᵀMX of the block after its orthogonalisation against the basis (before
+    /// its normalisation), when the whole block went in at the first attempt.
+    gram: Option<Mat<f64>>,
+    /// (MV)ᵀ·block against the basis as it was before the call (block.ncols() × len): the
+    /// sum of all passes' coefficients. When `block` is the Op image of basis columns, these
+    /// are their columns of H.
+    coef: Mat<f64>,
+}
+
 /// M-orthonormalises up to `take` columns of `block` against the basis and each other and
 /// appends them; columns that vanish (the Krylov space is exhausted in that direction) are
-/// replaced by random directions. Returns how many were appended, and the Gram matrix
-/// XᵀMX of the block after its orthogonalisation against the basis (before its
-/// normalisation) when the whole block went in at the first attempt.
+/// replaced by random directions.
 ///
 /// Orthogonalisation against the basis is block classical Gram–Schmidt (two matrix–matrix
-/// products per pass; the first pass's coefficients `pre_coef_t` = blockᵀ(MV) when already
-/// known), with a second pass when the first cancelled most of a column
-/// ([`REORTH_RATIO`], the criterion of Daniel, Gragg, Kaufman and Stewart 1976). The block's M image is formed once (one pass over M) and
-/// updated alongside; within the block, Cholesky QR twice, or modified Gram–Schmidt
-/// (twice) when the block is nearly dependent.
+/// products per pass), with a second pass when a pass cancelled most of a column
+/// ([`REORTH_RATIO`], the criterion of Daniel, Gragg, Kaufman and Stewart 1976). When
+/// `block` is the Op image of the last basis columns, `local_from` names where the blocks
+/// it couples to in the Lanczos recurrence begin (the last two): a first pass against those
+/// few columns removes the bulk of the block, so that the pass against the whole basis
+/// cancels little and, by the same criterion, seldom needs repeating; this is classical
+/// Gram–Schmidt twice at little more than the cost of once. The block's M image is formed
+/// once (one pass over M) and updated alongside a repeated pass; within the block, Cholesky
+/// QR twice, or modified Gram–Schmidt (twice) when the block is nearly dependent.
 fn append_orthonormal(
     mass: &SparseColMat<usize, f64>,
     basis: &mut Basis,
     block: &Mat<f64>,
-    mut pre_coef_t: Option<Mat<f64>>,
+    local_from: Option<usize>,
     take: usize,
     scratch: &mut Scratch,
     rng: &mut rand_chacha::ChaCha8Rng,
-) -> (usize, Option<Mat<f64>>) {
+) -> Appended {
     basis.grow(basis.len + take);
-    let mut appended = 0;
-    let mut gram = None;
+    let len0 = basis.len;
+    let mut out = Appended { added: 0, gram: None, coef: Mat::zeros(block.ncols(), len0) };
     for attempt in 0..4 {
-        if appended >= take {
+        if out.added >= take {
             break;
         }
-        let w = if attempt == 0 { take.min(block.ncols()) } else { take - appended };
+        // The first attempt takes the whole block through the passes (its coefficients are
+        // H's columns) and appends `take` of it.
+        let w = if attempt == 0 { block.ncols() } else { take - out.added };
         let Scratch { x, mx, coef_t, second_passes } = scratch;
         let (mut x, mut mx) = (x.subcols_mut(0, w), mx.subcols_mut(0, w));
         if attempt == 0 {
-            x.copy_from(block.subcols(0, w));
+            x.copy_from(block);
         } else {
             // replace what was dependent by random directions
             for c in 0..w {
@@ -521,17 +547,24 @@ fn append_orthonormal(
                     *v = rng.random::<f64>() - 0.5;
                 }
             }
-            pre_coef_t = None;
         }
         let norm0: Vec<f64> = (0..w).map(|c| norm(x.as_ref().col(c))).collect();
         let len = basis.len;
         if len > 0 {
-            let mut ct = coef_t.submatrix_mut(0, 0, w, len);
-            match pre_coef_t.take() {
-                Some(c) => ct.copy_from(c.submatrix(0, 0, w, len)),
-                None => gemm(ct.as_mut(), x.as_ref().transpose(), basis.mv.subcols(0, len)),
+            let local = local_from.filter(|&s| attempt == 0 && s < len);
+            if let Some(s) = local {
+                let mut lc = coef_t.submatrix_mut(0, 0, w, len - s);
+                gemm(lc.as_mut(), x.as_ref().transpose(), basis.mv.subcols(s, len - s));
+                gemm_sub(x.as_mut(), basis.v.subcols(s, len - s), lc.as_ref().transpose());
+                let mut total = out.coef.subcols_mut(s, len - s);
+                total += lc.as_ref();
             }
+            let mut ct = coef_t.submatrix_mut(0, 0, w, len);
+            gemm(ct.as_mut(), x.as_ref().transpose(), basis.mv.subcols(0, len));
             gemm_sub(x.as_mut(), basis.v.subcols(0, len), ct.as_ref().transpose());
+            if attempt == 0 {
+                out.coef += ct.as_ref();
+            }
             sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());
             // One pass leaves x' = x − V C orthogonal to the basis up to about ε‖x‖_M/‖x'‖_M
             // (‖x‖²_M = ‖C‖² + ‖x'‖²_M); a second pass is needed only where the pass
@@ -553,21 +586,27 @@ fn append_orthonormal(
                 gemm(ct.as_mut(), x.as_ref().transpose(), basis.mv.subcols(0, len));
                 gemm_sub(x.as_mut(), basis.v.subcols(0, len), ct.as_ref().transpose());
                 gemm_sub(mx.as_mut(), basis.mv.subcols(0, len), ct.as_ref().transpose());
+                if attempt == 0 {
+                    out.coef += ct.as_ref();
+                }
             }
         } else {
             sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());
         }
+        let w = w.min(take - out.added);
+        let (x, mx) = (x.subcols_mut(0, w), mx.subcols_mut(0, w));
         let start = basis.len;
-        if let Some(g) = chol_qr2(x.as_ref(), mx.as_ref(), &norm0, basis, start) {
+        if let Some(g) = chol_qr2(x.as_ref(), mx.as_ref(), &norm0[..w], basis, start) {
             basis.len += w;
-            appended += w;
+            out.added += w;
             if attempt == 0 && w == block.ncols() {
-                gram = Some(g);
+                out.gram = Some(g);
             }
             continue;
         }
+        let (mut x, mut mx) = (x, mx);
         for c in 0..w {
-            if appended >= take || norm0[c] == 0.0 {
+            if out.added >= take || norm0[c] == 0.0 {
                 continue;
             }
             let j = basis.len;
@@ -603,10 +642,10 @@ fn append_orthonormal(
                 *d = s * inv;
             }
             basis.len += 1;
-            appended += 1;
+            out.added += 1;
         }
     }
-    (appended, gram)
+    out
 }
 
 /// M-orthonormal basis of a well-conditioned block by Cholesky QR, twice (CholQR2):
