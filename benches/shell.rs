@@ -134,6 +134,7 @@ fn main() -> anyhow::Result<()> {
         std::env::var("DECKSPEC_SHELL_BLOCK").ok().and_then(|s| s.parse().ok()).unwrap_or(defaults.block);
     let opts = ModalOptions { eigen: EigenOptions { modes: 30, block, ..defaults }, reference: None };
     let (mut totals, mut assemble, mut factor, mut solve, mut eig) = (vec![], vec![], vec![], vec![], vec![]);
+    let (mut op, mut orth, mut ritz) = (vec![], vec![], vec![]);
     let mut last = None;
     for _ in 0..runs.max(1) {
         let t = Instant::now();
@@ -143,6 +144,9 @@ fn main() -> anyhow::Result<()> {
         factor.push(a.timing.factor);
         solve.push(a.timing.solve);
         eig.push(a.timing.factor + a.timing.solve);
+        op.push(a.modes.stats.op_s);
+        orth.push(a.modes.stats.orth_s);
+        ritz.push(a.modes.stats.ritz_s);
         last = Some(a);
     }
     let a = last.ok_or_else(|| anyhow::anyhow!("no run"))?;
@@ -164,12 +168,18 @@ fn main() -> anyhow::Result<()> {
         println!("  {q}");
     }
     println!(
-        "medians over {} runs: elements + assembly {:.3} s, factor {:.3} s, Lanczos {:.3} s ({} block solves, {} restarts)",
+        "medians over {} runs: elements + assembly {:.3} s, factor {:.3} s, Lanczos {:.3} s (block solves {:.3} s, \
+         orthogonalisation {:.3} s, Rayleigh–Ritz and restarts {:.3} s); {} block solves ({} with a second \
+         Gram–Schmidt pass), {} restarts",
         totals.len(),
         median(assemble),
         median(factor),
         median(solve),
+        median(op),
+        median(orth),
+        median(ritz),
         a.modes.stats.block_solves,
+        a.modes.stats.second_passes,
         a.modes.stats.restarts
     );
     let eig_only = median(eig);
