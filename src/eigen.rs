@@ -35,9 +35,12 @@ pub struct EigenOptions {
     pub modes: usize,
     /// Shift σ (rad²/s²), negative; `None` picks one from the matrices' scale.
     pub shift: Option<f64>,
-    /// Lanczos block size (≥ 2 to resolve repeated eigenvalues). The default 8: a triangular
-    /// solve with 8 right-hand sides costs ~1.3× one with 4 on 20,000-DOF masts, and the
-    /// wider block needs about as many vectors in all (bench `modal`).
+    /// Lanczos block size (≥ 2 to resolve repeated eigenvalues). The default 4: on the
+    /// 20,000-DOF bench models a triangular solve costs about the same per right-hand side
+    /// with 4 or 8 of them, while a narrower block reaches 30 modes with fewer vectors
+    /// (108 instead of 144 on the lattice mast, 156 instead of 224 on the shell column),
+    /// which the orthogonalisation pays for quadratically; 3 needs more solves than it saves
+    /// (benches `modal`, `shell`).
     pub block: usize,
     /// Relative residual tolerance of the shift-inverted Ritz pairs.
     pub tol: f64,
@@ -57,7 +60,7 @@ impl Default for EigenOptions {
         Self {
             modes: 30,
             shift: None,
-            block: 8,
+            block: 4,
             tol: 1e-10,
             dense_limit: 240,
             subspace: None,
