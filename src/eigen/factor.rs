@@ -74,10 +74,14 @@ fn compress(sys: &SystemMatrices) -> (Vec<usize>, Vec<usize>, Vec<usize>) {
 /// analysis it stands for).
 pub fn pattern_key(sys: &SystemMatrices) -> PatternKey {
     let mut h = blake3::Hasher::new();
+    // little-endian u64s, a chunk at a time (blake3 is fast on long inputs, slow on 8 bytes)
+    let mut bytes = Vec::with_capacity(8 * 4096);
     let mut put = |v: &[usize]| {
         h.update(&(v.len() as u64).to_le_bytes());
-        for x in v {
-            h.update(&(*x as u64).to_le_bytes());
+        for chunk in v.chunks(4096) {
+            bytes.clear();
+            bytes.extend(chunk.iter().flat_map(|x| (*x as u64).to_le_bytes()));
+            h.update(&bytes);
         }
     };
     put(&[sys.n(), sys.m.nrows(), sys.m.symbolic().row_idx().len()]);
