@@ -1,5 +1,5 @@
 //! The scipy comparison shared by the modal benches: writes K and M as Matrix Market files,
-//! times `scipy.sparse.linalg.eigsh` on them (benches/scipy_eigsh.py) with deckspec's shift,
+//! times `scipy.sparse.linalg.eigsh` on them (benches/scipy_eigsh.py, median of 3 runs) with deckspec's shift,
 //! and prints the speed ratio and the largest frequency difference. Skipped, with a line
 //! saying why, when python3 or scipy is missing or when `env_skip` is set to 0.
 
@@ -33,9 +33,14 @@ pub fn compare(a: &ModalAnalysis, eig_only: f64, env_skip: &str) -> anyhow::Resu
                 .unwrap_or_default();
             let dev =
                 f.iter().enumerate().map(|(i, fs)| ((a.frequency_hz(i) - fs) / fs).abs()).fold(0.0, f64::max);
+            let runs: Vec<String> = v["runs_s"]
+                .as_array()
+                .map(|a| a.iter().filter_map(serde_json::Value::as_f64).map(|t| format!("{t:.3}")).collect())
+                .unwrap_or_default();
             println!(
-                "scipy eigsh(K, k=30, M=M, sigma={:.3e}): {secs:.3} s; deckspec eigen solve is {:.1}× faster (target ≥ 5×); max relative frequency difference {dev:.2e}; scipy's max residual {:.2e}",
+                "scipy eigsh(K, k=30, M=M, sigma={:.3e}): median {secs:.3} s (runs {} s); deckspec eigen solve is {:.1}× faster (target ≥ 5×); max relative frequency difference {dev:.2e}; scipy's max residual {:.2e}",
                 a.modes.stats.shift,
+                runs.join(", "),
                 secs / eig_only,
                 v["max_residual"].as_f64().unwrap_or(f64::NAN)
             );
