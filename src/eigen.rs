@@ -4,8 +4,10 @@
 //! definite even for unconstrained models (rigid-body modes) and for massless DOFs, so it is
 //! factorised once by faer's sparse Cholesky. The operator Op = (K − σM)⁻¹M is self-adjoint
 //! in the M-inner product; its largest eigenvalues θ = 1/(λ − σ) are the wanted lowest λ.
-//! The Krylov basis is kept fully M-orthogonal (block classical Gram–Schmidt with a second
-//! pass where the first cancelled, the DGKS criterion), the projected operator is assembled
+//! The Krylov basis is kept fully M-orthogonal (block classical Gram–Schmidt: each new image
+//! first against the two blocks it couples to in the recurrence, then against the whole
+//! basis, again where that pass cancelled most of a column, the DGKS criterion), the
+//! projected operator is assembled
 //! from the Gram–Schmidt products, and after every block the Ritz pairs are tested by the
 //! Lanczos residual estimate (the M-norm of the next block's component, from its Gram
 //! matrix); when the estimates pass, explicit residuals decide. A full basis restarts
@@ -24,7 +26,7 @@ mod lanczos;
 mod sturm;
 
 pub use factor::{PatternKey, Symbolic, pattern_key};
-pub use lanczos::EigenStats;
+pub use lanczos::{EigenStats, FLOOR_TOL};
 
 use crate::assembly::{SystemMatrices, sym_upper_diagonal, sym_upper_mul_block};
 

@@ -107,9 +107,10 @@ fn shear_building_lanczos_matches_closed_form() {
 
 #[test]
 fn lanczos_with_restarts_and_with_early_stop_keeps_the_closed_form() {
-    // The same 400-storey chain through the solver's two ends: a basis of only 30 + 2 blocks
-    // must restart thickly (and may grow by blocks first), the default basis is stopped by
-    // the per-block convergence test before it is full. Both to 1e-9 (see above).
+    // The same 400-storey chain through the solver's two ends: a basis of only 46 columns
+    // (30 + 4 blocks of the default 4) must restart thickly (and may grow by blocks first),
+    // the default basis is stopped by the per-block convergence test before it is full. Both
+    // to 1e-9 (see above).
     let n = 400;
     let (model, mats) = chain(n, 1000.0, 1e6, false);
     for subspace in [Some(46), None] {
@@ -124,10 +125,36 @@ fn lanczos_with_restarts_and_with_early_stop_keeps_the_closed_form() {
         if subspace.is_some() {
             assert!(s.restarts > 0, "a 46-column basis cannot hold 30 converged modes: {s:?}");
         } else {
-            // default basis max(6·30 + 4·8, 30 + 8·8) = 212 columns
+            // default basis max(6·30 + 4·b, 30 + 8·b) columns
+            let full = (6 * 30 + 4 * opts.block).max(30 + 8 * opts.block);
             assert_eq!(s.restarts, 0, "{s:?}");
-            assert!(s.block_solves * opts.block < 212, "stopped only when full: {s:?}");
+            assert!(s.block_solves * opts.block < full, "stopped only when full: {s:?}");
         }
+    }
+}
+
+#[test]
+fn an_unreachable_tolerance_stops_at_the_rounding_floor_with_a_note() {
+    // A residual tolerance of 1e-20 lies below the rounding of the solves with the factor
+    // (explicit residuals cannot fall below ≈ ε·κ). The pairs that stop improving tenfold
+    // between explicit checks at or below the floor limit (1e-8) are accepted: the solve
+    // ends, says so, and the eigenvalues keep the closed form to 1e-9 (errors second order
+    // in a residual ≤ 1e-8).
+    let n = 400;
+    let (model, mats) = chain(n, 1000.0, 1e6, false);
+    let opts = EigenOptions { modes: 10, dense_limit: 0, tol: 1e-20, ..EigenOptions::default() };
+    let modes = solve(&model, &mats, &opts);
+    let floor = modes.stats.floor_residual.expect("pairs accepted at the rounding floor");
+    assert!(floor > 1e-20 && floor <= eigen::FLOOR_TOL, "floor residual {floor:e}");
+    assert!(
+        modes.notes.iter().any(|m| m.contains("rounding floor") && m.contains("tolerance 1e-20")),
+        "{:?}",
+        modes.notes
+    );
+    for j in 0..10 {
+        let f = modes.omega(j) / (2.0 * std::f64::consts::PI);
+        let exact = shear_building_hz(n, 1000.0, 1e6, j + 1);
+        assert!((f - exact).abs() <= 1e-9 * exact, "mode {}: {f} vs {exact}", j + 1);
     }
 }
 
