@@ -134,6 +134,22 @@ fn lanczos_with_restarts_and_with_early_stop_keeps_the_closed_form() {
 }
 
 #[test]
+fn a_basis_that_spans_the_whole_space_keeps_the_closed_form() {
+    // 36 storeys, 34 modes wanted by Lanczos: the basis grows to all 36 DOFs (the Krylov
+    // space is exhausted and the solve ends on the whole space); the modes still meet the
+    // closed form to 1e-9 (see above) and stay M-orthonormal.
+    let n = 36;
+    let (model, mats) = chain(n, 1000.0, 1e6, false);
+    let modes = solve(&model, &mats, &EigenOptions { modes: 34, dense_limit: 0, ..EigenOptions::default() });
+    for j in 0..34 {
+        let f = modes.omega(j) / (2.0 * std::f64::consts::PI);
+        let exact = shear_building_hz(n, 1000.0, 1e6, j + 1);
+        assert!((f - exact).abs() <= 1e-9 * exact, "mode {}: {f} vs {exact}", j + 1);
+    }
+    assert!(modes.m_orthogonality < 1e-10, "{}", modes.m_orthogonality);
+}
+
+#[test]
 fn an_unreachable_tolerance_stops_at_the_rounding_floor_with_a_note() {
     // A residual tolerance of 1e-20 lies below the rounding of the solves with the factor
     // (explicit residuals cannot fall below ≈ ε·κ). The pairs that stop improving tenfold

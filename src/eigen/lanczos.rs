@@ -705,3 +705,71 @@ fn norm(c: faer::ColRef<'_, f64>) -> f64 {
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::Triplet;
+
+    /// A diagonal mass matrix (upper storage) with entries spread over two decades.
+    fn diagonal_mass(n: usize) -> SparseColMat<usize, f64> {
+        let t: Vec<_> =
+            (0..n).map(|i| Triplet::new(i, i, 1.0 + 99.0 * ((i * 37) % n) as f64 / n as f64)).collect();
+        SparseColMat::try_new_from_triplets(n, n, &t).expect("diagonal")
+    }
+
+    /// max |(MV)ᵀV − I| over the basis.
+    fn defect(basis: &Basis) -> f64 {
+        let len = basis.len;
+        let g = basis.mv.subcols(0, len).transpose() * basis.v.subcols(0, len);
+        let mut d: f64 = 0.0;
+        for i in 0..len {
+            for j in 0..len {
+                d = d.max((g[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs());
+            }
+        }
+        d
+    }
+
+    #[test]
+    fn a_nearly_dependent_block_gets_a_second_pass_and_leaves_the_basis_orthonormal() {
+        let (n, b) = (300, 4);
+        let mass = diagonal_mass(n);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut basis = Basis::with_capacity(n, 24);
+        let mut scratch = Scratch::new(n, 12, 24);
+        let random = |rng: &mut rand_chacha::ChaCha8Rng, k: usize| {
+            Mat::<f64>::from_fn(n, k, |_, _| rng.random::<f64>() - 0.5)
+        };
+        // An M-orthonormal basis of 12 columns (one call on the empty basis: Cholesky QR).
+        let start = random(&mut rng, 12);
+        let added = append_orthonormal(&mass, &mut basis, &start, None, 12, &mut scratch, &mut rng).added;
+        assert_eq!(added, 12);
+        assert!(defect(&basis) < 1e-14, "{}", defect(&basis));
+        // A well separated block: one pass suffices (the pass keeps most of each column).
+        let fresh = random(&mut rng, b);
+        append_orthonormal(&mass, &mut basis, &fresh, None, b, &mut scratch, &mut rng);
+        assert_eq!(scratch.second_passes, 0);
+        // A block within 1e-7 of the basis's span: the first pass cancels all but 1e-7 of it,
+        // leaving it orthogonal only to about ε/1e-7 (1.7e-10 measured with the second pass
+        // switched off); the second pass (DGKS) brings that back to rounding, so 1e-13 tells
+        // the two apart.
+        let c = random(&mut rng, b);
+        let mut near =
+            basis.v.subcols(0, basis.len).to_owned() * Mat::<f64>::from_fn(basis.len, b, |i, j| c[(i, j)]);
+        near += random(&mut rng, b) * 1e-7;
+        let appended = append_orthonormal(&mass, &mut basis, &near, None, b, &mut scratch, &mut rng);
+        assert_eq!(appended.added, b);
+        assert_eq!(scratch.second_passes, 1);
+        assert!(defect(&basis) < 1e-13, "defect {:e}", defect(&basis));
+        // The coefficients returned are the block's projection on the old basis: C ≈ (MV)ᵀ·block
+        // (the two passes' sum), to the rounding of the block's size.
+        let old = basis.len - b;
+        let direct = near.transpose() * basis.mv.subcols(0, old);
+        for i in 0..b {
+            for j in 0..old {
+                assert!((appended.coef[(i, j)] - direct[(i, j)]).abs() < 1e-12, "C[{i},{j}]");
+            }
+        }
+    }
+}
