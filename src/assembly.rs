@@ -1,7 +1,7 @@
 //! DOF numbering, assembly of the sparse stiffness and mass matrices, constraints.
 //!
 //! Assembly is split the way the factorisation is (STYLE habit 5): the *topology* (which
-//! DOFs are free, the sparsity pattern, the argsort that scatters element entries into it)
+//! DOFs are free, the sparsity pattern, the slot of every element entry in it)
 //! depends only on the mesh and the supports; the *values* (K, M) depend on materials and
 //! sections as well. A change of a density re-runs [`Topology::assemble_values`] only, and
 //! the symbolic Cholesky factorisation (keyed by the pattern) is reused.
@@ -23,7 +23,7 @@ pub use constraints::{Dependencies, Term, dependencies};
 use dofmap::Reduction;
 pub use dofmap::{DofMap, EliminatedDof, dof_name};
 
-use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use std::sync::Arc;
 
 use crate::element::ElementMatrices;
@@ -35,7 +35,9 @@ use crate::model::{Diagnostic, Dof, Model, ModelError, NodeIdx};
 pub struct Topology {
     pub dofs: DofMap,
     symbolic: SymbolicSparseColMat<usize>,
-    argsort: Arc<faer::sparse::Argsort<usize>>,
+    /// For each upper-triangle element entry, in the order the elements and their DOF pairs
+    /// are visited, its position among the pattern's stored entries.
+    slots: Arc<Vec<usize>>,
     /// For each element, the free-DOF index of each of its reduced DOFs (None = eliminated):
     /// the 6n local DOFs, or the independent DOFs of its reduction when links touch it.
     local_to_free: Vec<Vec<Option<usize>>>,
@@ -77,7 +79,7 @@ impl Topology {
     pub fn new(model: &Model, elems: &[ElementMatrices]) -> Result<(Self, Vec<Diagnostic>), ModelError> {
         let (dofs, reductions, notes) = DofMap::build(model, elems)?;
         let mut local_to_free = Vec::with_capacity(elems.len());
-        let mut idx = Vec::new();
+        let mut pairs = Vec::new();
         for (red, mat) in reductions.iter().zip(elems) {
             let map: Vec<Option<usize>> =
                 red.cols.iter().map(|&(node, d)| dofs.free_index(node, d)).collect();
@@ -86,19 +88,15 @@ impl Topology {
                 let Some(ia) = *ia else { continue };
                 for ib in map.iter().take(a + 1).flatten() {
                     // upper triangle: row ≤ col
-                    let (row, col) = if *ib <= ia { (*ib, ia) } else { (ia, *ib) };
-                    idx.push(Pair { row, col });
+                    pairs.push(if *ib <= ia { (*ib, ia) } else { (ia, *ib) });
                 }
             }
             local_to_free.push(map);
         }
         let n = dofs.n_free();
-        for i in 0..n {
-            idx.push(Pair { row: i, col: i });
-        }
-        let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &idx)
-            .map_err(|e| ModelError::new(None, None, format!("sparse pattern: {e:?}")))?;
-        Ok((Self { dofs, symbolic, argsort: Arc::new(argsort), local_to_free, reductions }, notes))
+        let (symbolic, slots) = upper_pattern(n, &pairs)
+            .map_err(|e| ModelError::new(None, None, format!("sparse pattern: {e}")))?;
+        Ok((Self { dofs, symbolic, slots: Arc::new(slots), local_to_free, reductions }, notes))
     }
 
     /// Number of free DOFs.
@@ -108,9 +106,10 @@ impl Topology {
 
     /// Scatters element values into K and M on the stored pattern.
     pub fn assemble_values(&self, elems: &[ElementMatrices]) -> Result<SystemMatrices, ModelError> {
-        let nnz_all = self.local_to_free.iter().map(|m| upper_count(m)).sum::<usize>() + self.n_free();
-        let mut kv = Vec::with_capacity(nnz_all);
-        let mut mv = Vec::with_capacity(nnz_all);
+        let nnz = self.symbolic.row_idx().len();
+        let mut kv = vec![0.0; nnz];
+        let mut mv = vec![0.0; nnz];
+        let mut slots = self.slots.iter();
         for ((map, red), mat) in self.local_to_free.iter().zip(&self.reductions).zip(elems) {
             let (k, m) = (red.reduce(&mat.k), red.reduce(&mat.m));
             for (a, ia) in map.iter().enumerate() {
@@ -119,17 +118,29 @@ impl Topology {
                 }
                 for (b, ib) in map.iter().enumerate().take(a + 1) {
                     if ib.is_some() {
-                        kv.push(k[(a, b)]);
-                        mv.push(m[(a, b)]);
+                        let Some(&p) = slots.next() else {
+                            return Err(ModelError::new(
+                                None,
+                                None,
+                                "sparse assembly: element entries beyond the pattern's (another mesh?)"
+                                    .to_string(),
+                            ));
+                        };
+                        kv[p] += k[(a, b)];
+                        mv[p] += m[(a, b)];
                     }
                 }
             }
         }
-        kv.resize(nnz_all, 0.0);
-        mv.resize(nnz_all, 0.0);
-        let err = |e| ModelError::new(None, None, format!("sparse assembly: {e:?}"));
-        let k = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, &kv).map_err(err)?;
-        let m = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, &mv).map_err(err)?;
+        if slots.next().is_some() {
+            return Err(ModelError::new(
+                None,
+                None,
+                "sparse assembly: fewer element entries than the pattern's (another mesh?)".to_string(),
+            ));
+        }
+        let k = SparseColMat::new(self.symbolic.clone(), kv);
+        let m = SparseColMat::new(self.symbolic.clone(), mv);
         Ok(SystemMatrices { k, m })
     }
 
@@ -182,9 +193,61 @@ impl Topology {
     }
 }
 
-fn upper_count(map: &[Option<usize>]) -> usize {
-    let f = map.iter().filter(|m| m.is_some()).count();
-    f * (f + 1) / 2
+/// The column-compressed upper pattern of `pairs` (row ≤ col) plus the whole diagonal, rows
+/// sorted and unique in each column, and for each pair the position of its entry. A counting
+/// sort by column, then each column's distinct rows sorted: O(pairs) plus short sorts, where
+/// a sort of all pairs (faer's `try_new_from_indices`) took 45 ms of 1.2 M on a crane.
+fn upper_pattern(
+    n: usize,
+    pairs: &[(usize, usize)],
+) -> Result<(SymbolicSparseColMat<usize>, Vec<usize>), String> {
+    let mut start = vec![0usize; n + 1];
+    for &(row, col) in pairs {
+        if row > col || col >= n {
+            return Err(format!("entry ({row}, {col}) outside the upper triangle of order {n}"));
+        }
+        start[col + 1] += 1;
+    }
+    for j in 0..n {
+        start[j + 1] += start[j];
+    }
+    let mut by_col = vec![0usize; pairs.len()];
+    let mut next = start.clone();
+    for (i, &(_, col)) in pairs.iter().enumerate() {
+        by_col[next[col]] = i;
+        next[col] += 1;
+    }
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let mut row_idx = Vec::with_capacity(pairs.len() / 2 + n);
+    let mut slots = vec![0usize; pairs.len()];
+    // seen[row] == col once row is stored in column col; at[row]: its position there
+    let mut seen = vec![usize::MAX; n];
+    let mut at = vec![0usize; n];
+    col_ptr.push(0);
+    for j in 0..n {
+        let first = row_idx.len();
+        let entries = &by_col[start[j]..start[j + 1]];
+        for &i in entries {
+            let row = pairs[i].0;
+            if seen[row] != j {
+                seen[row] = j;
+                row_idx.push(row);
+            }
+        }
+        if seen[j] != j {
+            row_idx.push(j); // the diagonal, stored even where no element reaches it
+        }
+        row_idx[first..].sort_unstable();
+        for (k, &row) in row_idx[first..].iter().enumerate() {
+            at[row] = first + k;
+        }
+        for &i in entries {
+            slots[i] = at[pairs[i].0];
+        }
+        col_ptr.push(row_idx.len());
+    }
+    let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+    Ok((symbolic, slots))
 }
 
 /// The six rigid-body displacements of `dof` at offset `d` from the reference point:
@@ -334,6 +397,26 @@ pub fn write_matrix_market(a: &SparseColMat<usize, f64>, path: &std::path::Path)
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn upper_pattern_sorts_merges_and_keeps_every_diagonal() {
+        // Order 4; (0, 2) twice, (1, 1) twice, rows given out of order; no pair reaches the
+        // diagonals of 0, 2 and 3, which are stored all the same.
+        let pairs = [(0, 2), (1, 3), (1, 1), (0, 2), (2, 3), (0, 3), (1, 1)];
+        let (sym, slots) = upper_pattern(4, &pairs).expect("pattern");
+        assert_eq!(sym.col_ptr(), &[0, 1, 2, 4, 8]);
+        assert_eq!(sym.row_idx(), &[0, 1, 0, 2, 0, 1, 2, 3]);
+        // every pair's slot holds its row, in its column
+        for (&(row, col), &p) in pairs.iter().zip(&slots) {
+            assert_eq!(sym.row_idx()[p], row, "pair ({row}, {col})");
+            assert!(sym.col_ptr()[col] <= p && p < sym.col_ptr()[col + 1], "pair ({row}, {col})");
+        }
+        assert_eq!(slots[0], slots[3]);
+        assert_eq!(slots[2], slots[6]);
+        // below the diagonal, or beyond the order: an error, not a wrong pattern
+        assert!(upper_pattern(4, &[(2, 1)]).is_err());
+        assert!(upper_pattern(4, &[(0, 4)]).is_err());
+    }
 
     #[test]
     fn rigid_rotation_is_theta_cross_d() {
