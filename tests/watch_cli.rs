@@ -11,6 +11,20 @@ use std::time::Duration;
 
 const WAIT: Duration = Duration::from_secs(30);
 
+/// The child's stdout, a line at a time, read on a thread of its own.
+fn stdout_lines(child: &mut std::process::Child) -> Receiver<String> {
+    let stdout = child.stdout.take().expect("stdout");
+    let (tx, rx) = channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+            if tx.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    rx
+}
+
 fn next_line(rx: &Receiver<String>) -> String {
     rx.recv_timeout(WAIT).expect("a line from deckspec watch within WAIT")
 }
@@ -29,15 +43,7 @@ fn watch_prints_a_line_per_run_and_exits_cleanly_on_sigint() {
         .stderr(Stdio::null())
         .spawn()
         .expect("spawn deckspec watch");
-    let stdout = child.stdout.take().expect("stdout");
-    let (tx, rx) = channel();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-            if tx.send(line).is_err() {
-                break;
-            }
-        }
-    });
+    let rx = stdout_lines(&mut child);
     let first = next_line(&rx);
     assert!(first.contains("run 1 ok: f1 ") && first.contains(" Hz"), "{first}");
     assert!(first.contains("modes solved") || first.contains("modes disk_cache"), "{first}");
@@ -119,15 +125,7 @@ fn permission_round_trip(extra: &[&str]) {
         cmd.uid(NOBODY).gid(NOBODY);
     }
     let mut child = cmd.spawn().expect("spawn deckspec watch");
-    let stdout = child.stdout.take().expect("stdout");
-    let (tx, rx) = channel();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-            if tx.send(line).is_err() {
-                break;
-            }
-        }
-    });
+    let rx = stdout_lines(&mut child);
     let first = next_line(&rx);
     assert!(first.contains("run 1 ok: f1 "), "{first}");
 

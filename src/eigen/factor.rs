@@ -242,7 +242,8 @@ impl<'a> Factor<'a> {
         let split = self.split && k >= 2;
         let first = if split { k - k / 2 } else { k };
         if first > self.cols {
-            for mem in &mut self.mem {
+            // the second workspace only where a second thread will use it
+            for mem in &mut self.mem[..if self.split { 2 } else { 1 }] {
                 *mem = MemBuffer::try_new(sym.solve_in_place_scratch::<f64>(first, Par::Seq))
                     .map_err(|_| EigenError::Faer("out of memory in the triangular solves".into()))?;
             }

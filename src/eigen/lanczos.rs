@@ -1,6 +1,7 @@
 //! Thick-restart block Lanczos on Op = (K − σM)⁻¹M in the M-inner product.
 
 use faer::linalg::matmul::matmul;
+use faer::prelude::IntoConst;
 use faer::sparse::SparseColMat;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use rand::{RngExt, SeedableRng};
@@ -173,13 +174,8 @@ pub(super) fn solve(
             let Appended { added, gram, coef } =
                 append_orthonormal(&mass, &mut basis, &block, local_from, take, &mut scratch, &mut rng);
             stats.orth_s += to.elapsed().as_secs_f64();
-            if let Some((s, k)) = image {
-                for c in 0..k {
-                    for i in 0..prev {
-                        h[(i, s + c)] = coef[(c, i)];
-                        h[(s + c, i)] = coef[(c, i)];
-                    }
-                }
+            if let Some((s, _)) = image {
+                set_h_columns(&mut h, s, coef.as_ref());
             }
             if added == 0 {
                 break; // the whole space is spanned
@@ -240,12 +236,7 @@ pub(super) fn solve(
             // the last block's columns of H, which no append has filled yet
             let mut hrow = Mat::<f64>::zeros(k, m);
             gemm(hrow.as_mut(), block.transpose(), basis.mv.subcols(0, m));
-            for c in 0..k {
-                for i in 0..m {
-                    h[(i, s + c)] = hrow[(c, i)];
-                    h[(s + c, i)] = hrow[(c, i)];
-                }
-            }
+            set_h_columns(&mut h, s, hrow.as_ref());
         }
         let rr = rayleigh_ritz(&h, m);
         let check = explicit_check(&mass, &basis, &rr, m, nev, kr_max, opts, &mut ritz, &mut previous_ratios);
@@ -303,6 +294,17 @@ pub(super) fn solve(
         }
         stats.ritz_s += tr.elapsed().as_secs_f64();
         block = next;
+    }
+}
+
+/// H's columns `s..s + c.nrows()` (and, mirrored, its rows) from the coefficients c
+/// (c.nrows() × rows) of those columns' Op images against the first c.ncols() basis columns.
+fn set_h_columns(h: &mut Mat<f64>, s: usize, c: MatRef<'_, f64>) {
+    for j in 0..c.nrows() {
+        for i in 0..c.ncols() {
+            h[(i, s + j)] = c[(j, i)];
+            h[(s + j, i)] = c[(j, i)];
+        }
     }
 }
 
@@ -553,17 +555,13 @@ fn append_orthonormal(
         if len > 0 {
             let local = local_from.filter(|&s| attempt == 0 && s < len);
             if let Some(s) = local {
-                let mut lc = coef_t.submatrix_mut(0, 0, w, len - s);
-                gemm(lc.as_mut(), x.as_ref().transpose(), basis.mv.subcols(s, len - s));
-                gemm_sub(x.as_mut(), basis.v.subcols(s, len - s), lc.as_ref().transpose());
+                let lc = project_out(x.as_mut(), basis, s..len, coef_t.as_mut());
                 let mut total = out.coef.subcols_mut(s, len - s);
-                total += lc.as_ref();
+                total += lc;
             }
-            let mut ct = coef_t.submatrix_mut(0, 0, w, len);
-            gemm(ct.as_mut(), x.as_ref().transpose(), basis.mv.subcols(0, len));
-            gemm_sub(x.as_mut(), basis.v.subcols(0, len), ct.as_ref().transpose());
+            let ct = project_out(x.as_mut(), basis, 0..len, coef_t.as_mut());
             if attempt == 0 {
-                out.coef += ct.as_ref();
+                out.coef += ct;
             }
             sym_upper_mul_block(mass, x.as_ref(), mx.as_mut());
             // One pass leaves x' = x − V C orthogonal to the basis up to about ε‖x‖_M/‖x'‖_M
@@ -576,18 +574,17 @@ fn append_orthonormal(
                     (Some(xc), Some(mc)) => dot(xc, mc).max(0.0),
                     _ => 0.0,
                 };
-                let removed: f64 = ct.as_ref().row(c).iter().map(|v| v * v).sum();
+                let removed: f64 = ct.row(c).iter().map(|v| v * v).sum();
                 // written to count NaN as cancelled
                 kept.partial_cmp(&(REORTH_RATIO * REORTH_RATIO * (kept + removed)))
                     != Some(std::cmp::Ordering::Greater)
             });
             if cancelled {
                 *second_passes += 1;
-                gemm(ct.as_mut(), x.as_ref().transpose(), basis.mv.subcols(0, len));
-                gemm_sub(x.as_mut(), basis.v.subcols(0, len), ct.as_ref().transpose());
-                gemm_sub(mx.as_mut(), basis.mv.subcols(0, len), ct.as_ref().transpose());
+                let ct = project_out(x.as_mut(), basis, 0..len, coef_t.as_mut());
+                gemm_sub(mx.as_mut(), basis.mv.subcols(0, len), ct.transpose());
                 if attempt == 0 {
-                    out.coef += ct.as_ref();
+                    out.coef += ct;
                 }
             }
         } else {
@@ -646,6 +643,22 @@ fn append_orthonormal(
         }
     }
     out
+}
+
+/// One classical Gram–Schmidt pass of `x` against the basis columns `cols`:
+/// C = xᵀ(MV)_cols into the leading part of `scratch` (x.ncols() × |cols|), x ← x − V_cols Cᵀ.
+/// Returns C.
+fn project_out<'s>(
+    mut x: MatMut<'_, f64>,
+    basis: &Basis,
+    cols: std::ops::Range<usize>,
+    scratch: MatMut<'s, f64>,
+) -> MatRef<'s, f64> {
+    let (from, count) = (cols.start, cols.len());
+    let mut c = scratch.submatrix_mut(0, 0, x.ncols(), count);
+    gemm(c.as_mut(), x.as_ref().transpose(), basis.mv.subcols(from, count));
+    gemm_sub(x.as_mut(), basis.v.subcols(from, count), c.as_ref().transpose());
+    c.into_const()
 }
 
 /// M-orthonormal basis of a well-conditioned block by Cholesky QR, twice (CholQR2):

@@ -60,6 +60,12 @@ pub fn centered_message(frame: &mut Frame, area: Rect, lines: Vec<Line<'static>>
     frame.render_widget(Paragraph::new(lines).alignment(Alignment::Center).wrap(Wrap { trim: true }), mid);
 }
 
+/// An empty state: the screen's frame titled `title`, and `lines` in its middle.
+pub fn empty_state(frame: &mut Frame, area: Rect, app: &App, title: &str, lines: Vec<Line<'static>>) {
+    frame.render_widget(block(app, title), area);
+    centered_message(frame, inner(area), lines);
+}
+
 /// What a project-dependent screen shows when there is no result: not run, computing,
 /// error, or no project at all.
 pub fn no_result(frame: &mut Frame, area: Rect, app: &App) {
@@ -85,8 +91,7 @@ pub fn no_result(frame: &mut Frame, area: Rect, app: &App) {
             ],
         },
     };
-    frame.render_widget(block(app, "no result"), area);
-    centered_message(frame, inner(area), lines);
+    empty_state(frame, area, app, "no result", lines);
 }
 
 /// The selected project's snapshot, or its empty state ([`no_result`]) drawn in `area`.
@@ -108,10 +113,11 @@ pub fn current_case<'a>(
     let s = current_snapshot(frame, area, app)?;
     let c = s.cases.get(app.case);
     if c.is_none() {
-        frame.render_widget(block(app, "no case"), area);
-        centered_message(
+        empty_state(
             frame,
-            inner(area),
+            area,
+            app,
+            "no case",
             vec![
                 Line::styled(format!("{}: no [[case]] in project.toml", s.project), app.theme.warning()),
                 Line::from("add a sea state, a deck PSD or a response spectrum case"),

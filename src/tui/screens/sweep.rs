@@ -16,7 +16,7 @@ use crate::tui::action::Action;
 use crate::tui::app::App;
 use crate::tui::snapshot::SweepView;
 use crate::tui::snapshot::sweep::{SWEEP_LEVELS, SweepLayer};
-use crate::tui::widgets::{block, centered_message, current_snapshot, inner, num};
+use crate::tui::widgets::{block, current_snapshot, empty_state, num};
 
 /// Shade characters, lowest level first.
 pub const GLYPHS: [&str; SWEEP_LEVELS] = ["·", "░", "▒", "▓", "█"];
@@ -33,10 +33,11 @@ const CELL_H: u16 = 6;
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
     let Some(s) = current_snapshot(frame, area, app) else { return };
     let (Some(v), Some(cell)) = (app.sweep_view(), app.sweep_cell()) else {
-        frame.render_widget(block(app, "Sweep"), area);
-        centered_message(
+        empty_state(
             frame,
-            inner(area),
+            area,
+            app,
+            "Sweep",
             vec![
                 Line::styled(format!("no sweep in {}", s.project), app.theme.warning()),
                 Line::from("a [[sweep]] in project.toml (hs + tp, tp + heading_deg, or a scatter file)"),
