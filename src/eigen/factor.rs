@@ -370,6 +370,35 @@ mod tests {
     }
 
     #[test]
+    fn a_block_solved_in_two_halves_on_two_threads_keeps_the_closed_form() {
+        // K x = b on the chain of 5,000 DOFs (≥ SPLIT_MIN_DOFS), 5 right-hand sides c·e_n
+        // (c = 1..5): x_i = c·(i + 1), as in the test below; the split is forced so that the
+        // two-thread path runs on any machine. Columns 0–2 go to this thread, 3–4 to the
+        // helper; each must hold the closed form to the same 1e-12·n.
+        let n = 5000;
+        let sys = chain(n);
+        let symbolic = Symbolic::new(&sys).unwrap();
+        let mut f = Factor::new(&sys, &symbolic, 0.0).unwrap();
+        f.split = true;
+        let mut rhs = faer::Mat::<f64>::zeros(n, 5);
+        for c in 0..5 {
+            rhs[(n - 1, c)] = (c + 1) as f64;
+        }
+        f.solve_in_place(rhs.as_mut()).unwrap();
+        for c in 0..5 {
+            let scale = (c + 1) as f64;
+            for i in 0..n {
+                let exact = scale * (i + 1) as f64;
+                assert!(
+                    (rhs[(i, c)] - exact).abs() < 1e-12 * n as f64 * scale,
+                    "x[{i}, {c}] = {}",
+                    rhs[(i, c)]
+                );
+            }
+        }
+    }
+
+    #[test]
     fn compressed_factor_solves_the_chain_and_counts_its_inertia() {
         let n = 40;
         let sys = chain(n);
