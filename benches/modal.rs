@@ -41,7 +41,8 @@ fn run(mast: &LatticeMast, runs: usize) -> anyhow::Result<()> {
     let t0 = Instant::now();
     let model = deckspec::input::parse_inp_str(&text, "lattice.inp")?;
     let parse_s = t0.elapsed().as_secs_f64();
-    // DECKSPEC_MODAL_BLOCK / DECKSPEC_MODAL_SUBSPACE override the Lanczos block and subspace.
+    // DECKSPEC_MODAL_BLOCK / DECKSPEC_MODAL_SUBSPACE / DECKSPEC_MODAL_TOL / DECKSPEC_MODAL_SHIFT
+    // override the Lanczos block, subspace, tolerance and shift σ (rad²/s², negative).
     let env = |name: &str| std::env::var(name).ok().and_then(|s| s.parse::<usize>().ok());
     let defaults = EigenOptions::default();
     let eigen = EigenOptions {
@@ -49,6 +50,7 @@ fn run(mast: &LatticeMast, runs: usize) -> anyhow::Result<()> {
         block: env("DECKSPEC_MODAL_BLOCK").unwrap_or(defaults.block),
         subspace: env("DECKSPEC_MODAL_SUBSPACE").or(defaults.subspace),
         tol: std::env::var("DECKSPEC_MODAL_TOL").ok().and_then(|s| s.parse().ok()).unwrap_or(defaults.tol),
+        shift: std::env::var("DECKSPEC_MODAL_SHIFT").ok().and_then(|s| s.parse().ok()).or(defaults.shift),
         ..defaults
     };
     let opts = ModalOptions { eigen, reference: None };
