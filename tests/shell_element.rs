@@ -1,4 +1,4 @@
-//! Element-level checks of the MITC4 and MITC3 shells: patch tests on a distorted mesh,
+//! Element-level checks of the MITC4 and DKT shells: patch tests on a distorted mesh,
 //! rigid-body modes (flat and warped), symmetry, total mass, rotation invariance.
 
 mod shell_common;
@@ -117,10 +117,10 @@ fn mitc4_bending_patch_test_is_exact_on_distorted_mesh() {
 }
 
 #[test]
-fn mitc3_membrane_and_bending_patch_tests_are_exact() {
+fn dkt_triangle_membrane_and_bending_patch_tests_are_exact() {
     for q in [Matrix3::identity(), some_rotation()] {
-        assert_patch(patch_error(&q, membrane_field, true), "MITC3 membrane");
-        assert_patch(patch_error(&q, bending_field, true), "MITC3 bending");
+        assert_patch(patch_error(&q, membrane_field, true), "DKT triangle membrane");
+        assert_patch(patch_error(&q, bending_field, true), "DKT triangle bending");
     }
 }
 

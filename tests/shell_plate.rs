@@ -1,5 +1,5 @@
 //! Plate vibration (VERIFICATION A5): simply supported and clamped square plates with MITC4
-//! and MITC3 meshes against Kirchhoff theory (Leissa, Vibration of Plates, NASA SP-160).
+//! and DKT triangle meshes against Kirchhoff theory (Leissa, Vibration of Plates, NASA SP-160).
 //!
 //! a = 1 m, h = 0.01 m, E = 200 GPa, ν = 0.3, ρ = 8000 kg/m³; λ = ω a² √(ρh/D).
 //! The plate is flat, so membrane and bending decouple: only w, θx, θy are kept (exact, not
@@ -185,28 +185,34 @@ fn very_thin_plate_shows_no_shear_locking() {
             assert!(worst(&thin) < 0.01, "{thin:?}");
         }
     }
+    // DKT has no transverse shear energy at all, so it cannot lock: at a/h = 1000 its 16 × 16
+    // errors are those at a/h = 100 (0.56 % lumped, 2.05 % consistent measured).
+    let thin = rel_errors(
+        &plate_freqs_mass(16, 0.001, Edge::Simple, true, 4, true),
+        &from_lambda(&ss_lambda(), 0.001),
+    );
+    report("SS DKT a/h=1000 lumped", 16, &thin);
+    assert!(worst(&thin) < 0.02, "{thin:?}");
     let thin = rel_errors(&plate_freqs(16, 0.001, Edge::Simple, true, 4), &from_lambda(&ss_lambda(), 0.001));
-    report("SS MITC3 a/h=1000", 16, &thin);
-    assert!(worst(&thin) < 0.06, "{thin:?}");
+    report("SS DKT a/h=1000 consistent", 16, &thin);
+    assert!(worst(&thin) < 0.021, "{thin:?}");
 }
 
 #[test]
-fn mitc3_triangle_meshes_converge() {
-    // MITC3 (linear rotations: constant curvature per element) is markedly stiffer than
-    // MITC4; measured 16 × 16 (512 triangles) worst errors: SS 2.3 % lumped, 5.0 %
-    // consistent; clamped 5.7 % lumped, 8.8 % consistent. The 2 % target is NOT met at this
-    // mesh; asserted here are the O(h²) convergence and bounds just above the measurements.
-    for (edge, label, bound) in
-        [(Edge::Simple, "SS MITC3 lumped", 0.025), (Edge::Clamped, "clamped MITC3 lumped", 0.06)]
-    {
-        let w = series(label, 0.01, edge, true, true);
-        assert!(w[2] < bound, "{label}: {w:?}");
-        assert!(w[1] / w[2] > 3.0, "{label}: rate {w:?}");
-    }
-    for (edge, label, bound) in
-        [(Edge::Simple, "SS MITC3 consistent", 0.055), (Edge::Clamped, "clamped MITC3 consistent", 0.095)]
-    {
-        let w = series(label, 0.01, edge, true, false);
+fn dkt_triangle_meshes_within_two_percent_at_16x16() {
+    // DKT triangles (16 × 16 squares, 512 triangles, alternating diagonals). Measured at
+    // 16 × 16, worst of the first four modes: SS 0.56 % lumped, 2.01 % consistent; clamped
+    // 1.02 % lumped, 1.84 % consistent. So the 2 % target holds with lumped mass (asserted),
+    // as the quads' 1 % does; consistent mass adds the same O(θ²) over-estimate of the modal
+    // mass as on quads (see above) and sits at 2 % (2.1 % asserted). Both converge as O(h²):
+    // error ratio ≈ 4 per halving, > 3 asserted.
+    for (edge, label, bound) in [
+        (Edge::Simple, "SS DKT lumped", 0.02),
+        (Edge::Clamped, "clamped DKT lumped", 0.02),
+        (Edge::Simple, "SS DKT consistent", 0.021),
+        (Edge::Clamped, "clamped DKT consistent", 0.021),
+    ] {
+        let w = series(label, 0.01, edge, true, label.ends_with("lumped"));
         assert!(w[2] < bound, "{label}: {w:?}");
         assert!(w[1] / w[2] > 3.0, "{label}: rate {w:?}");
     }

@@ -1,4 +1,4 @@
-//! Thin-shell element kernels: MITC4 quadrilateral, MITC3 triangle, their local frames and
+//! Thin-shell element kernels: MITC4 quadrilateral, DKT triangle, their local frames and
 //! mesh-quality checks.
 //!
 //! The kernels are pure functions of node coordinates, thickness and material; they return
@@ -16,8 +16,9 @@
 //! - warped quads: projected onto the mean plane, nodes joined to their projections by
 //!   rigid links (MacNeal's warping correction).
 
+mod dkt;
+mod dkt3;
 mod frame;
-mod mitc3;
 mod mitc4;
 pub mod quality;
 pub mod stress;
@@ -186,9 +187,9 @@ pub fn quad4_offset(
     Ok(frame.to_global(&k, &m, offset * h))
 }
 
-/// MITC3 three-node flat shell (Lee & Bathe 2004): constant-strain membrane, linear
-/// Reissner–Mindlin bending with the MITC3 assumed shear field, drilling stiffness and
-/// consistent mass (total ρ·h·area).
+/// Three-node flat shell: constant-strain membrane, DKT bending (Batoz, Bathe & Ho 1980;
+/// Kirchhoff, no transverse shear energy), drilling stiffness and consistent mass (total
+/// ρ·h·area).
 pub fn tri3(xyz: &[[f64; 3]; 3], h: f64, mat: &ShellMaterial) -> Result<ElementMatrices, ShellError> {
     tri3_offset(xyz, h, 0.0, mat)
 }
@@ -203,7 +204,7 @@ pub fn tri3_offset(
     validate_section(h, offset, mat)?;
     check_coords(xyz)?;
     let frame = tri_frame(xyz)?;
-    let (k, m) = mitc3::local_matrices(&frame, h, mat);
+    let (k, m) = dkt3::local_matrices(&frame, h, mat);
     Ok(frame.to_global(&k, &m, offset * h))
 }
 

@@ -21,7 +21,7 @@
 
 use nalgebra::{DMatrix, SMatrix};
 
-use super::{ShellError, ShellMaterial, mitc3, mitc4, plane_stress, quad_frame, tri_frame, validate_section};
+use super::{ShellError, ShellMaterial, dkt3, mitc4, plane_stress, quad_frame, tri_frame, validate_section};
 
 /// Through-thickness positions of the recovered stresses, in output order.
 pub const SURFACES: [&str; 3] = ["bottom", "mid", "top"];
@@ -62,7 +62,8 @@ pub fn quad4_stress_operator(
     Ok(operator(&bm, &bb, &frame.transform(offset * h), h, mat))
 }
 
-/// Stress operator of a MITC3 triangle: S (9 × 18), as [`quad4_stress_operator`].
+/// Stress operator of a DKT triangle: S (9 × 18), as [`quad4_stress_operator`] (curvatures at
+/// the centroid).
 pub fn tri3_stress_operator(
     xyz: &[[f64; 3]; 3],
     h: f64,
@@ -71,6 +72,6 @@ pub fn tri3_stress_operator(
 ) -> Result<DMatrix<f64>, ShellError> {
     validate_section(h, offset, mat)?;
     let frame = tri_frame(xyz)?;
-    let (bm, bb) = mitc3::strain(&frame);
+    let (bm, bb) = dkt3::strain(&frame);
     Ok(operator(&bm, &bb, &frame.transform(offset * h), h, mat))
 }
