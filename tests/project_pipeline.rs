@@ -430,3 +430,53 @@ fn density_edit_reuses_the_symbolic_factorisation_topology_edit_does_not() {
     assert_eq!(p.counters.assembly, 4);
     assert_eq!((p.counters.symbolic, p.counters.numeric_factor), (2, 4));
 }
+
+/// The tutorial mast with one extra shell element 901 (a rectangle from x = 5 m to `x1`,
+/// 1 m wide), inserted before *BOUNDARY; returns the element's line number in mast.inp.
+fn add_shell(dir: &Path, x1: f64) -> usize {
+    let p = dir.join("mast.inp");
+    let text = std::fs::read_to_string(&p).expect("read");
+    let at = text.find("*BOUNDARY").expect("*BOUNDARY");
+    let block = format!(
+        "*NODE\n901, 5, 0, 0\n902, {x1}, 0, 0\n903, {x1}, 1, 0\n904, 5, 1, 0\n\
+         *ELEMENT, TYPE=S4, ELSET=PLATE\n901, 901, 902, 903, 904\n\
+         *SHELL SECTION, ELSET=PLATE, MATERIAL=STEEL\n0.01\n"
+    );
+    // after the lines before *BOUNDARY: *NODE, four nodes, *ELEMENT, then the element
+    let line = text[..at].lines().count() + 7;
+    std::fs::write(&p, format!("{}{block}{}", &text[..at], &text[at..])).expect("write");
+    line
+}
+
+#[test]
+fn check_reports_mesh_quality_and_stops_at_a_quality_error() {
+    // A 2000 m × 1 m quad: past the aspect-ratio error limit, `check` fails as a run would.
+    let (_tmp, dir) = tutorial_copy();
+    let line = add_shell(&dir, 2005.0);
+    let project = load(&dir).expect("loads");
+    let err = Pipeline::new().check(&project).expect_err("quality error");
+    let want = format!(
+        "{}:{line}:1: element 901: aspect ratio 2000.0 exceeds the error limit 1000",
+        dir.join("mast.inp").display()
+    );
+    assert_eq!(err, ProjectError::Input(want));
+    // A 6 m × 1 m quad only warns; the summary names it.
+    let (_tmp, dir) = tutorial_copy();
+    let line = add_shell(&dir, 11.0);
+    let project = load(&dir).expect("loads");
+    let report = Pipeline::new().check(&project).expect("valid");
+    let warning = format!(
+        "{}:{line}:1: warning: element 901: aspect ratio 6.00 exceeds the warning limit 5",
+        dir.join("mast.inp").display()
+    );
+    assert!(report.warnings.contains(&warning), "{:?}", report.warnings);
+    assert_eq!(
+        report.mesh_quality.expect("one shell").to_string(),
+        "mesh quality of 1 shell element(s): 1 with warnings, 0 with errors; worst warp 0.0000 (element 901), \
+         aspect ratio 6.00 (element 901), skew 90.0° (element 901), smallest angle 90.0° (element 901), \
+         largest angle 90.0° (element 901), Jacobian ratio 1.000 (element 901)"
+    );
+    // The tutorial itself has no shells, so no summary.
+    let (_tmp, dir) = tutorial_copy();
+    assert_eq!(Pipeline::new().check(&load(&dir).expect("loads")).expect("valid").mesh_quality, None);
+}

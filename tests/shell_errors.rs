@@ -162,3 +162,103 @@ fn quality_diagnostics_name_file_line_and_element() {
         "crane.inp:42:1: warning: element 12: aspect ratio 6.00 exceeds the warning limit 5"
     );
 }
+
+/// A one-element model: shell `kind` on nodes `xyz` (ids 1..), element 7 on line 6 + nodes.
+fn one_shell_inp(kind: &str, xyz: &[[f64; 3]]) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from("*NODE\n");
+    for (i, p) in xyz.iter().enumerate() {
+        let _ = writeln!(s, "{}, {}, {}, {}", i + 1, p[0], p[1], p[2]);
+    }
+    let ids: Vec<String> = (1..=xyz.len()).map(|i| i.to_string()).collect();
+    let _ = writeln!(s, "*ELEMENT, TYPE={kind}, ELSET=PLATE\n7, {}", ids.join(", "));
+    s.push_str(
+        "*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n\
+         *SHELL SECTION, ELSET=PLATE, MATERIAL=STEEL\n0.01\n*BOUNDARY\n1, 1, 6\n2, 1, 6\n",
+    );
+    s
+}
+
+/// The error of a modal analysis of the model, or "solved".
+fn analysis_error(text: &str) -> String {
+    let model = deckspec::input::parse_inp_str(text, "plate.inp").expect("parses");
+    let opts = deckspec::modes::ModalOptions {
+        eigen: deckspec::eigen::EigenOptions { modes: 2, ..Default::default() },
+        reference: None,
+    };
+    match deckspec::modes::analyse(&model, &opts) {
+        Ok(_) => "solved".to_string(),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn quality_errors_stop_the_analysis_with_file_line_and_element() {
+    // Each check past its error limit refuses the element at its *ELEMENT line (VERIFICATION
+    // B7); below the limits the same kind of element only warns and solves.
+    let cases: Vec<(&str, Vec<[f64; 3]>, &str)> = vec![
+        (
+            "S4",
+            vec![[0.0, 0.0, 0.0], [2000.0, 0.0, 0.0], [2000.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
+            "plate.inp:7:1: element 7: aspect ratio 2000.0 exceeds the error limit 1000",
+        ),
+        (
+            // a parallelogram sheared to 4.8°: the skew check comes first
+            "S4",
+            vec![[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [22.0, 1.0, 0.0], [12.0, 1.0, 0.0]],
+            "plate.inp:7:1: element 7: skew angle 4.8° is below the error limit 5°",
+        ),
+        (
+            // a dart: one corner of 176.6°, skew still above its limit
+            "S4",
+            vec![[0.0, 0.0, 0.0], [1.0, -0.03, 0.0], [2.0, 0.0, 0.0], [1.0, 1.0, 0.0]],
+            "plate.inp:7:1: element 7: interior angles 46.7°..176.6° outside the error limits 5°..175°",
+        ),
+        (
+            "S3",
+            vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 0.004, 0.0]],
+            "plate.inp:6:1: element 7: largest interior angle 179.1° exceeds the error limit 178°",
+        ),
+        (
+            "S3",
+            vec![[0.0, 0.0, 0.0], [2000.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            "plate.inp:6:1: element 7: aspect ratio 2000.0 exceeds the error limit 1000",
+        ),
+    ];
+    for (kind, xyz, want) in cases {
+        assert_eq!(analysis_error(&one_shell_inp(kind, &xyz)), want, "{kind} {xyz:?}");
+    }
+    // Within the error limits (aspect 6, skew and angles 5.8°: warnings only) the model solves.
+    for xyz in [
+        vec![[0.0, 0.0, 0.0], [6.0, 0.0, 0.0], [6.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
+        vec![[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [19.9, 1.0, 0.0], [9.9, 1.0, 0.0]],
+    ] {
+        assert_eq!(analysis_error(&one_shell_inp("S4", &xyz)), "solved", "{xyz:?}");
+    }
+}
+
+#[test]
+fn mesh_quality_summary_counts_and_locates_the_worst_elements() {
+    let text = "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 0.8, 0\n5, 7, 0, 0\n6, 7, 1, 0.02\n\
+                7, 7.5, 0.5, 0.3\n\
+                *ELEMENT, TYPE=S4, ELSET=PLATE\n11, 1, 2, 3, 4\n12, 2, 5, 6, 3\n\
+                *ELEMENT, TYPE=S3, ELSET=PLATE\n13, 5, 7, 6\n\
+                *MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n\
+                *SHELL SECTION, ELSET=PLATE, MATERIAL=STEEL\n0.01\n";
+    let model = deckspec::input::parse_inp_str(text, "plate.inp").expect("parses");
+    let q = deckspec::element::mesh_quality(&model).expect("has shells");
+    // Element 11 is the trapezoid (0,0)-(1,0)-(1,1)-(0,0.8): angles 90°, 90°, 78.7°, 101.3°,
+    // corner det J from 0.8 to 1 (ratio 0.800). Element 12 is a 6 × 1 rectangle with one
+    // corner 0.02 out of plane: aspect 6.00 > 5 (its warning) and warp ≈ 0.005/6.08 = 0.0008.
+    // Element 13 is a triangle with edges ≈ √0.59, √0.59, 1 (smallest angles ≈ 49°, skew ≈ 70°).
+    assert_eq!((q.shell_elements, q.with_warnings, q.with_errors), (3, 1, 0));
+    assert_eq!(
+        q.to_string(),
+        "mesh quality of 3 shell element(s): 1 with warnings, 0 with errors; worst warp 0.0008 (element 12), \
+         aspect ratio 6.00 (element 12), skew 69.9° (element 13), smallest angle 48.8° (element 13), \
+         largest angle 101.3° (element 11), Jacobian ratio 0.800 (element 11)"
+    );
+    // A model without shells has no summary.
+    let beams = deckspec::input::parse_inp_str("*NODE\n1, 0, 0, 0\n", "b.inp").expect("parses");
+    assert!(deckspec::element::mesh_quality(&beams).is_none());
+}

@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 use deckspec::eigen::EigenOptions;
+use deckspec::element::MeshQuality;
 use deckspec::model::{Dof, MassFormulation};
 use deckspec::modes::{ModalAnalysis, ModalOptions};
 use serde_json::json;
@@ -35,8 +36,12 @@ pub struct ModesArgs {
     pub export_mtx: Option<PathBuf>,
 }
 
-/// Reads the model and solves its modes.
-pub fn analyse(path: &Path, modes: Option<usize>, lumped: bool) -> anyhow::Result<ModalAnalysis> {
+/// Reads the model and solves its modes; also returns the mesh quality of its shells.
+pub fn analyse(
+    path: &Path,
+    modes: Option<usize>,
+    lumped: bool,
+) -> anyhow::Result<(ModalAnalysis, Option<MeshQuality>)> {
     let mut model = deckspec::input::read_inp(path)?;
     if lumped {
         model.mass_formulation = MassFormulation::Lumped;
@@ -44,20 +49,22 @@ pub fn analyse(path: &Path, modes: Option<usize>, lumped: bool) -> anyhow::Resul
     let eigen =
         EigenOptions { modes: modes.or(model.modes_requested).unwrap_or(30), ..EigenOptions::default() };
     let analysis = deckspec::modes::analyse(&model, &ModalOptions { eigen, reference: None })?;
-    Ok(analysis)
+    Ok((analysis, deckspec::element::mesh_quality(&model)))
 }
 
 /// Runs the command.
 pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
-    let analysis = analyse(&args.model, args.modes, args.lumped)?;
+    let (analysis, quality) = analyse(&args.model, args.modes, args.lumped)?;
     if let Some(dir) = &args.export_mtx {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         deckspec::assembly::write_matrix_market(&analysis.system.k, &dir.join("K.mtx"))?;
         deckspec::assembly::write_matrix_market(&analysis.system.m, &dir.join("M.mtx"))?;
     }
     match args.format {
-        Format::Table => print!("{}", table(&args.model, &analysis)),
-        Format::Json => println!("{}", serde_json::to_string_pretty(&to_json(&args.model, &analysis))?),
+        Format::Table => print!("{}", table(&args.model, &analysis, quality.as_ref())),
+        Format::Json => {
+            println!("{}", serde_json::to_string_pretty(&to_json(&args.model, &analysis, quality.as_ref()))?);
+        }
     }
     Ok(())
 }
@@ -71,7 +78,7 @@ fn dir_map(values: impl Fn(usize) -> f64) -> serde_json::Value {
 }
 
 /// The JSON document of `deckspec modes --format json` (schema `deckspec.modes/1`).
-pub fn to_json(path: &Path, a: &ModalAnalysis) -> serde_json::Value {
+pub fn to_json(path: &Path, a: &ModalAnalysis, quality: Option<&MeshQuality>) -> serde_json::Value {
     let mut cumulative = [0.0; 6];
     let modes: Vec<serde_json::Value> = (0..a.modes.len())
         .map(|i| {
@@ -104,12 +111,13 @@ pub fn to_json(path: &Path, a: &ModalAnalysis) -> serde_json::Value {
                       "solve": a.timing.solve, "sturm": a.timing.sturm },
         "residual_max": a.modes.residual.iter().copied().fold(0.0, f64::max),
         "m_orthogonality": a.modes.m_orthogonality,
+        "mesh_quality": quality,
         "warnings": a.warnings.iter().map(ToString::to_string).collect::<Vec<_>>(),
     })
 }
 
 /// The aligned table of `deckspec modes`.
-pub fn table(path: &Path, a: &ModalAnalysis) -> String {
+pub fn table(path: &Path, a: &ModalAnalysis, quality: Option<&MeshQuality>) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
     let _ = writeln!(
@@ -157,6 +165,9 @@ pub fn table(path: &Path, a: &ModalAnalysis) -> String {
         "timing [s]: elements {:.3}, assemble {:.3}, factor {:.3}, solve {:.3}, Sturm check {:.3}",
         a.timing.elements, a.timing.assemble, a.timing.factor, a.timing.solve, a.timing.sturm
     );
+    if let Some(q) = quality {
+        let _ = writeln!(s, "{q}");
+    }
     for w in &a.warnings {
         let _ = writeln!(s, "{w}");
     }

@@ -77,16 +77,19 @@ pub fn check(args: &CheckArgs) -> ExitCode {
         p.check(&project).map(|w| (project, w))
     });
     match result {
-        Ok((project, warnings)) => {
-            for w in &warnings {
+        Ok((project, report)) => {
+            for w in &report.warnings {
                 println!("{w}");
+            }
+            if let Some(q) = &report.mesh_quality {
+                println!("{q}");
             }
             println!(
                 "{}: ok ({} case(s), {} output(s), {} warning(s))",
                 project.file.display(),
                 project.cases.len(),
                 project.outputs.len(),
-                warnings.len()
+                report.warnings.len()
             );
             ExitCode::SUCCESS
         }

@@ -1298,6 +1298,15 @@ pub const CACHE_KEEP: usize = 4;
 /// A progress callback.
 pub type Progress = Box<dyn Fn(&str) + Send>;
 
+/// What [`Pipeline::check`] found in a valid project.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckReport {
+    /// Warnings, one line each (`file:line:col: warning: …`).
+    pub warnings: Vec<String>,
+    /// The mesh quality of the model's shells; `None` without shells.
+    pub mesh_quality: Option<crate::element::MeshQuality>,
+}
+
 /// The pipeline with its per-stage caches (each keyed by the hash of the stage's inputs).
 #[derive(Default)]
 pub struct Pipeline {
@@ -1406,9 +1415,16 @@ impl Pipeline {
     }
 
     /// `deckspec check`: parse and validate everything without solving; returns warnings.
-    pub fn check(&mut self, project: &Project) -> Result<Vec<String>, ProjectError> {
+    pub fn check(&mut self, project: &Project) -> Result<CheckReport, ProjectError> {
         let mut t = StageTimings::default();
-        let (_, _, mut warnings) = self.parsed(project, &mut t)?;
+        let (model, _, mut warnings) = self.parsed(project, &mut t)?;
+        // The shells' mesh quality (VERIFICATION B7), as a run would meet it: an error stops.
+        let quality: Vec<crate::model::Diagnostic> =
+            (0..model.elements.len()).flat_map(|e| crate::element::element_warnings(&model, e)).collect();
+        if let Some(error) = quality.iter().find(|d| d.severity == crate::model::Severity::Error) {
+            return Err(ProjectError::Input(error.to_string()));
+        }
+        warnings.extend(quality.iter().map(ToString::to_string));
         let cases = Self::select(project, None)?;
         for (case, (_, e)) in cases.iter().zip(self.excitations(project, &cases, &mut t)?) {
             warnings
@@ -1421,7 +1437,7 @@ impl Pipeline {
                     .map_err(|e| ProjectError::Input(e.to_string()))?;
             }
         }
-        Ok(warnings)
+        Ok(CheckReport { warnings, mesh_quality: crate::element::mesh_quality(&model) })
     }
 
     fn modal(
