@@ -86,6 +86,10 @@ pub enum EigenError {
     MissedModes { found: usize, count: usize, limit_hz: f64 },
     #[error("no mode requested")]
     NoModes,
+    #[error(
+        "the model has no mass: no DOF carries any (no *DENSITY reaches an element and there is no *MASS); nothing to solve"
+    )]
+    NoMass,
     #[error("{0}")]
     Faer(String),
 }
@@ -152,6 +156,9 @@ pub fn solve_with(
     let md = sym_upper_diagonal(&sys.m);
     let mass_dofs = md.iter().filter(|&&m| m > 0.0).count();
     let mut notes = Vec::new();
+    if mass_dofs == 0 {
+        return Err(EigenError::NoMass);
+    }
     let mut wanted = opts.modes;
     if wanted > mass_dofs {
         notes.push(format!(
