@@ -206,21 +206,12 @@ pub fn solve_with(
             ));
         }
         let t_sturm = std::time::Instant::now();
-        // Sturm check: nothing below the highest returned eigenvalue was missed.
-        let top = lambda[lambda.len() - 1];
-        let tau = top + 1e-6 * top.abs().max(rigid_limit) + 1e-9;
-        if !opts.sturm_check {
-            notes.push("the Sturm check of missed modes was switched off".into());
-        } else if let Some(count) = sturm::count_below(sys, symbolic, tau)? {
-            if count > lambda.len() {
-                return Err(EigenError::MissedModes {
-                    found: lambda.len(),
-                    count,
-                    limit_hz: tau.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
-                });
+        if opts.sturm_check {
+            if !no_mode_missed(sys, symbolic, &lambda, rigid_limit)? {
+                notes.push("the Sturm check of missed modes could not be made (LDLᵀ pivot breakdown)".into());
             }
         } else {
-            notes.push("the Sturm check of missed modes could not be made (LDLᵀ pivot breakdown)".into());
+            notes.push("the Sturm check of missed modes was switched off".into());
         }
         stats.sturm_s = t_sturm.elapsed().as_secs_f64();
         (lambda, phi, stats)
@@ -229,6 +220,28 @@ pub fn solve_with(
     let rigid = lambda.iter().take_while(|&&l| l.abs() <= rigid_limit).count();
     let (residual, m_orthogonality) = quality(sys, &lambda, &phi);
     Ok(ModeSet { lambda, phi, residual, m_orthogonality, rigid, notes, stats })
+}
+
+/// Sturm check: nothing below the highest returned eigenvalue was missed. An LDLᵀ inertia
+/// count of K − τM, τ just above the highest of `lambda` (ascending), must not exceed the
+/// number returned. `Ok(false)` when the count could not be made (pivot breakdown).
+fn no_mode_missed(
+    sys: &SystemMatrices,
+    symbolic: &Symbolic,
+    lambda: &[f64],
+    rigid_limit: f64,
+) -> Result<bool, EigenError> {
+    let Some(&top) = lambda.last() else { return Ok(true) };
+    let tau = top + 1e-6 * top.abs().max(rigid_limit) + 1e-9;
+    match sturm::count_below(sys, symbolic, tau)? {
+        Some(count) if count > lambda.len() => Err(EigenError::MissedModes {
+            found: lambda.len(),
+            count,
+            limit_hz: tau.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
+        }),
+        Some(_) => Ok(true),
+        None => Ok(false),
+    }
 }
 
 /// Per-mode residuals and the M-orthogonality error.
@@ -256,4 +269,35 @@ fn quality(sys: &SystemMatrices, lambda: &[f64], phi: &faer::Mat<f64>) -> (Vec<f
         }
     }
     (residual, err)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::{SparseColMat, Triplet};
+
+    /// K = diag(1, 2, …, n), M = I: eigenvalues 1, 2, 3, ….
+    fn diagonal_system(n: usize) -> SystemMatrices {
+        let k: Vec<_> = (0..n).map(|i| Triplet::new(i, i, (i + 1) as f64)).collect();
+        let m: Vec<_> = (0..n).map(|i| Triplet::new(i, i, 1.0)).collect();
+        SystemMatrices {
+            k: SparseColMat::try_new_from_triplets(n, n, &k).expect("K"),
+            m: SparseColMat::try_new_from_triplets(n, n, &m).expect("M"),
+        }
+    }
+
+    #[test]
+    fn the_sturm_check_finds_a_missed_eigenvalue() {
+        let sys = diagonal_system(300);
+        let symbolic = Symbolic::new(&sys).expect("analysis");
+        // All of 1, 2, 3, 4 returned: nothing missed.
+        assert_eq!(no_mode_missed(&sys, &symbolic, &[1.0, 2.0, 3.0, 4.0], 1e-9), Ok(true));
+        // 3 left out: K − τM (τ = 4 + 4e-6 + 1e-9) has 4 negative pivots for 3 modes returned;
+        // the limit √τ/2π = 0.318310 Hz.
+        let err = no_mode_missed(&sys, &symbolic, &[1.0, 2.0, 4.0], 1e-9).expect_err("missed");
+        assert_eq!(
+            err.to_string(),
+            "the eigen solver missed modes: 3 modes returned below 0.318310 Hz, but K − τM has 4 negative pivots"
+        );
+    }
 }
