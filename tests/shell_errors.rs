@@ -262,3 +262,29 @@ fn mesh_quality_summary_counts_and_locates_the_worst_elements() {
     let beams = deckspec::input::parse_inp_str("*NODE\n1, 0, 0, 0\n", "b.inp").expect("parses");
     assert!(deckspec::element::mesh_quality(&beams).is_none());
 }
+
+#[test]
+fn section_and_material_errors_through_a_model_name_file_line_and_entity() {
+    // The kernel checks above, as a user meets them: the reader refuses the bad constant at
+    // its own line, naming the section or material (VERIFICATION B8).
+    let square = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]];
+    let base = one_shell_inp("S4", &square);
+    for (from, to, want) in [
+        (
+            "0.01\n*BOUNDARY",
+            "0\n*BOUNDARY",
+            "plate.inp:14:1: *SHELL SECTION ELSET=PLATE: thickness = 0 must be > 0",
+        ),
+        ("2.1e11, 0.3", "0, 0.3", "plate.inp:10:1: material STEEL: Young's modulus E = 0 must be > 0"),
+        (
+            "2.1e11, 0.3",
+            "2.1e11, 0.5",
+            "plate.inp:10:9: material STEEL: Poisson's ratio ν = 0.5 must lie in (-1, 0.5)",
+        ),
+        ("7850", "-1", "plate.inp:12:1: material STEEL: density ρ = -1 must be > 0"),
+    ] {
+        let text = base.replacen(from, to, 1);
+        let err = deckspec::input::parse_inp_str(&text, "plate.inp").expect_err("refused");
+        assert_eq!(err.to_string(), want);
+    }
+}
