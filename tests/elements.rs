@@ -256,8 +256,11 @@ fn point_mass_and_springs() {
         None,
     );
     let em = element_matrices(&s1, 0).expect("valid");
-    assert_eq!(em.k[(2, 2)], 3e5);
-    assert_eq!(em.k.sum(), 3e5);
+    // to ground on uz: the single entry K[2][2] = k, nothing else (so symmetric)
+    let mut want = DMatrix::zeros(6, 6);
+    want[(2, 2)] = 3e5;
+    assert_eq!(em.k, want);
+    assert!(rel_asym(&em.k) == 0.0);
     assert_eq!(em.m, DMatrix::zeros(6, 6));
 
     let s2 = one_element(

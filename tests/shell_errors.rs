@@ -131,9 +131,16 @@ fn quality_measures_of_good_and_distorted_elements() {
     let q = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.6, 0.5, 0.0], [0.4, 0.5, 0.0]];
     let r = check_quad(&q);
     assert!(r.jacobian_ratio < 0.5 && r.jacobian_ratio > 0.0, "{}", r.jacobian_ratio);
-    assert!(r.issues.iter().any(|i| i.message.starts_with("Jacobian ratio")), "{:?}", r.issues);
+    // det J at the corners ∝ the corner cross products 0.5, 0.5, 0.1, 0.1: ratio 0.2
+    assert!((r.jacobian_ratio - 0.2).abs() < 1e-12, "{}", r.jacobian_ratio);
+    assert!(
+        r.issues.iter().any(|i| i.message == "Jacobian ratio 0.200 is below the warning limit 0.5"),
+        "{:?}",
+        r.issues
+    );
 
-    // Triangles: equilateral is clean; a 170° sliver warns on skew, aspect and angle.
+    // Triangles: equilateral is clean; a 170° sliver warns on skew and angle (its aspect, 1 to
+    // 0.508, is below the warning limit 5).
     let s3 = 3f64.sqrt() / 2.0;
     let r = check_tri(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, s3, 0.0]]);
     assert!(r.issues.is_empty(), "{:?}", r.issues);
