@@ -13,13 +13,39 @@
 use nalgebra::{DMatrix, Matrix2, SMatrix};
 
 use super::frame::LocalFrame;
-use super::{DRILL_ALPHA, ShellMaterial, dkt, fill_node_b, plane_stress};
+use super::{DRILL_ALPHA, ShellMaterial, dkt, plane_stress};
 
 /// Interior 3-point rule on the reference triangle (degree 2), weights sum to ½.
 const PTS: [(f64, f64); 3] = [(1.0 / 6.0, 1.0 / 6.0), (2.0 / 3.0, 1.0 / 6.0), (1.0 / 6.0, 2.0 / 3.0)];
 
 fn shape(r: f64, s: f64) -> [f64; 3] {
     [1.0 - r - s, r, s]
+}
+
+/// det J (= 2·area, > 0 counter-clockwise about the frame normal) and the constant shape
+/// function gradients ∂Nᵢ/∂x, ∂Nᵢ/∂y of the triangle with corners `p`.
+fn gradients(p: &[[f64; 2]]) -> (f64, [f64; 3], [f64; 3]) {
+    let j = Matrix2::new(p[1][0] - p[0][0], p[1][1] - p[0][1], p[2][0] - p[0][0], p[2][1] - p[0][1]);
+    let det = j.determinant();
+    let jinv = Matrix2::new(j[(1, 1)], -j[(0, 1)], -j[(1, 0)], j[(0, 0)]) / det;
+    let dnr = [-1.0, 1.0, 0.0];
+    let dns = [-1.0, 0.0, 1.0];
+    let dx = std::array::from_fn(|i| jinv[(0, 0)] * dnr[i] + jinv[(0, 1)] * dns[i]);
+    let dy = std::array::from_fn(|i| jinv[(1, 0)] * dnr[i] + jinv[(1, 1)] * dns[i]);
+    (det, dx, dy)
+}
+
+/// The constant membrane strain operator, rows (εx, εy, γxy) over the 18 local DOFs.
+fn membrane(dx: &[f64; 3], dy: &[f64; 3]) -> SMatrix<f64, 3, 18> {
+    let mut bm = SMatrix::<f64, 3, 18>::zeros();
+    for i in 0..3 {
+        let o = 6 * i;
+        bm[(0, o)] = dx[i];
+        bm[(1, o + 1)] = dy[i];
+        bm[(2, o)] = dy[i];
+        bm[(2, o + 1)] = dx[i];
+    }
+    bm
 }
 
 /// Local stiffness and mass (18 × 18). The frame guarantees a positive area.
@@ -29,17 +55,7 @@ pub(super) fn local_matrices(
     mat: &ShellMaterial,
 ) -> (DMatrix<f64>, DMatrix<f64>) {
     let p = &frame.xy;
-    let j = Matrix2::new(p[1][0] - p[0][0], p[1][1] - p[0][1], p[2][0] - p[0][0], p[2][1] - p[0][1]);
-    let det = j.determinant(); // = 2·area > 0 (counter-clockwise about the frame normal)
-    let jinv = Matrix2::new(j[(1, 1)], -j[(0, 1)], -j[(1, 0)], j[(0, 0)]) / det;
-    let dnr = [-1.0, 1.0, 0.0];
-    let dns = [-1.0, 0.0, 1.0];
-    let mut dx = [0.0; 3];
-    let mut dy = [0.0; 3];
-    for i in 0..3 {
-        dx[i] = jinv[(0, 0)] * dnr[i] + jinv[(0, 1)] * dns[i];
-        dy[i] = jinv[(1, 0)] * dnr[i] + jinv[(1, 1)] * dns[i];
-    }
+    let (det, dx, dy) = gradients(p);
     let dm = plane_stress(h, mat);
     let db = plane_stress(h * h * h / 12.0, mat);
     let gmod = mat.shear_modulus();
@@ -48,14 +64,7 @@ pub(super) fn local_matrices(
     let rho_i = mat.density * h * h * h / 12.0;
     let area = 0.5 * det;
 
-    let mut bm = SMatrix::<f64, 3, 18>::zeros();
-    for i in 0..3 {
-        let o = 6 * i;
-        bm[(0, o)] = dx[i];
-        bm[(1, o + 1)] = dy[i];
-        bm[(2, o)] = dy[i];
-        bm[(2, o + 1)] = dx[i];
-    }
+    let bm = membrane(&dx, &dy);
     let mut k = area * (bm.transpose() * dm * bm);
 
     let mut m = SMatrix::<f64, 18, 18>::zeros();
@@ -101,17 +110,6 @@ fn bending(p: &[[f64; 2]], r: f64, s: f64) -> SMatrix<f64, 3, 18> {
 /// (εx, εy, γxy) and (κx, κy, κxy) over the 18 local DOFs (for stress recovery).
 pub(super) fn strain(frame: &LocalFrame) -> (SMatrix<f64, 3, 18>, SMatrix<f64, 3, 18>) {
     let p = &frame.xy;
-    let j = Matrix2::new(p[1][0] - p[0][0], p[1][1] - p[0][1], p[2][0] - p[0][0], p[2][1] - p[0][1]);
-    let det = j.determinant();
-    let jinv = Matrix2::new(j[(1, 1)], -j[(0, 1)], -j[(1, 0)], j[(0, 0)]) / det;
-    let dnr = [-1.0, 1.0, 0.0];
-    let dns = [-1.0, 0.0, 1.0];
-    let mut bm = SMatrix::<f64, 3, 18>::zeros();
-    let mut unused = SMatrix::<f64, 3, 18>::zeros();
-    for i in 0..3 {
-        let dx = jinv[(0, 0)] * dnr[i] + jinv[(0, 1)] * dns[i];
-        let dy = jinv[(1, 0)] * dnr[i] + jinv[(1, 1)] * dns[i];
-        fill_node_b(&mut bm, &mut unused, i, dx, dy);
-    }
-    (bm, bending(p, 1.0 / 3.0, 1.0 / 3.0))
+    let (_, dx, dy) = gradients(p);
+    (membrane(&dx, &dy), bending(p, 1.0 / 3.0, 1.0 / 3.0))
 }
