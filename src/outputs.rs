@@ -15,6 +15,16 @@
 //! shear. With rigid links, K is the reduced TᵀKT, so a supported master of a rigid body
 //! carries the forces of its dependents.
 //!
+//! Beam stresses (`element E end1 sxx`, `… end2 sxx`) are the nominal axial stresses at a
+//! point (y, z) of a two-node beam's section, y along n1 and z along n2 measured from the
+//! node line (the section origin of `*BEAM SECTION`: the centre of RECT, CIRC, PIPE and BOX,
+//! the point `l` above the bottom face of I), from the end's section forces and the section's
+//! A, I11, I22, I12 and centroid ([`beam_fibre_weights`]): for a section with principal axes
+//! n1, n2 and its centroid on the node line σ = N/A + M_y z/I_yy − M_z y/I_zz, with M_y, M_z
+//! the section moments about n1, n2 (the `section_force` components `my`, `mz`), I_yy = I11 =
+//! ∫z² dA, I_zz = I22 = ∫y² dA; tension positive. The shear and torsion stresses are not
+//! included (nominal stress; the hot spot is the fatigue request's SCF).
+//!
 //! Shell stresses (`element E top sxx`, …) are the membrane + bending stresses at the
 //! element centroid on the bottom, mid and top surfaces, σxx σyy τxy in the element frame
 //! (`crate::element::shell::stress`); each is linear in the modes. Von Mises is not: it
@@ -240,6 +250,149 @@ pub fn element_forces(
             quantity: if i % 6 < 3 { Quantity::Force } else { Quantity::Moment },
             derivative: 0,
             modal,
+            direct: [0.0; 6],
+        })
+        .collect())
+}
+
+/// Weights w on an element end's section forces (N, V1, V2, T, M1, M2: the order of
+/// [`element_forces`]) that give the nominal axial stress σ = Σ w_k F_k at the section point
+/// `point_m` = (y, z) from the node line (m), for the section `sec` in the axes (n1, n2).
+///
+/// With the centroid c = (c1, c2) off the node line, the moments about the centroid are
+/// M1c = M1 − c2 N and M2c = M2 + c1 N (the node-line forces moved to the centroid). A linear
+/// σ = N/A + a z' + b y' about the centroid (y' = y − c1, z' = z − c2) whose resultants on
+/// the positive face are N = ∫σ dA, M1 = ∫σ z' dA and M2 = −∫σ y' dA gives
+/// [I11 I12; I12 I22] (a, b) = (M1c, −M2c), so, with Δ = I11 I22 − I12²,
+/// σ = N/A + [(M1c I22 + M2c I12) z' − (M2c I11 + M1c I12) y']/Δ; for I12 = 0 and c = 0,
+/// σ = N/A + M1 z/I11 − M2 y/I22.
+pub fn beam_fibre_weights(sec: &crate::element::section::SectionProps, point_m: [f64; 2]) -> [f64; 6] {
+    let [c1, c2] = sec.centroid;
+    let (y, z) = (point_m[0] - c1, point_m[1] - c2);
+    let det = sec.i11 * sec.i22 - sec.i12 * sec.i12;
+    let g1 = (z * sec.i22 - y * sec.i12) / det;
+    let g2 = (z * sec.i12 - y * sec.i11) / det;
+    [1.0 / sec.area - c2 * g1 + c1 * g2, 0.0, 0.0, 0.0, g1, g2]
+}
+
+/// The section of beam element `e` for its nominal stress at `point_m` (y, z from the node
+/// line, m), checked: a two-node beam (B31, B33) with a `*BEAM SECTION` or `*BEAM GENERAL
+/// SECTION`, and the point inside the section's outer outline (RECT and BOX: |y| ≤ a/2,
+/// |z| ≤ b/2; CIRC and PIPE: y² + z² ≤ r²; I: |y| ≤ max(b1, b2)/2, −l ≤ z ≤ h − l, to 1e-9
+/// of the section's size; a GENERAL section has no outline and is not checked). The error
+/// is a sentence naming the element, for the caller to locate.
+pub fn beam_stress_section(
+    model: &Model,
+    e: ElemIdx,
+    point_m: [f64; 2],
+) -> Result<crate::element::section::SectionProps, String> {
+    use crate::element::section::{section_props, shape_name};
+    use crate::model::{ElementType, Property, SectionShape};
+    let el = &model.elements[e];
+    let id = el.id.0;
+    match el.kind {
+        ElementType::B31 | ElementType::B33 => {}
+        ElementType::T3D2 => {
+            return Err(format!(
+                "element {id} is a truss (T3D2): it has no bending section (I); its axial force is quantity \
+                 = \"section_force\", component = \"n\""
+            ));
+        }
+        other => {
+            return Err(format!(
+                "element {id} is {}: beam stresses are available for two-node beams (B31, B33) with a *BEAM \
+                 SECTION or *BEAM GENERAL SECTION",
+                other.name()
+            ));
+        }
+    }
+    let shape = match el.property.and_then(|p| model.properties.get(p)) {
+        Some(Property::Beam { shape, .. }) => shape,
+        Some(Property::Bar(_)) => {
+            return Err(format!(
+                "element {id} has a Nastran bar or beam property: beam_stress reads the A and I of a *BEAM \
+                 SECTION or *BEAM GENERAL SECTION only; ask for its section forces (quantity = \
+                 \"section_force\")"
+            ));
+        }
+        _ => return Err(format!("element {id} has no *BEAM SECTION or *BEAM GENERAL SECTION (no A, I)")),
+    };
+    // ν enters only the shear areas, which the nominal axial stress does not use.
+    let sec = section_props(shape, 0.0)
+        .map_err(|m| format!("element {id}: beam section {}: {m}", shape_name(shape)))?;
+    let [y, z] = point_m;
+    let outside = |outline: String, inside: bool| {
+        if inside {
+            Ok(())
+        } else {
+            Err(format!(
+                "point [y, z] = [{y}, {z}] m lies outside the {} section of element {id} ({outline}); y is \
+                 along n1, z along n2, from the node line, in metres",
+                shape_name(shape)
+            ))
+        }
+    };
+    let slack = |size: f64| 1e-9 * size;
+    match *shape {
+        SectionShape::Rect { a, b } | SectionShape::Box { a, b, .. } => {
+            let s = slack(a.max(b));
+            outside(
+                format!("|y| ≤ a/2 = {} m, |z| ≤ b/2 = {} m", metres(a / 2.0), metres(b / 2.0)),
+                y.abs() <= a / 2.0 + s && z.abs() <= b / 2.0 + s,
+            )?;
+        }
+        SectionShape::Circ { r } | SectionShape::Pipe { r, .. } => {
+            outside(format!("y² + z² ≤ r², r = {r} m"), y.hypot(z) <= r + slack(r))?;
+        }
+        SectionShape::I { l, h, b1, b2, .. } => {
+            let (w, s) = (b1.max(b2), slack(h.max(b1).max(b2)));
+            outside(
+                format!(
+                    "|y| ≤ max(b1, b2)/2 = {} m, −l ≤ z ≤ h − l: {} ≤ z ≤ {} m",
+                    metres(w / 2.0),
+                    metres(-l),
+                    metres(h - l)
+                ),
+                y.abs() <= w / 2.0 + s && z >= -l - s && z <= h - l + s,
+            )?;
+        }
+        SectionShape::General { .. } => {}
+    }
+    Ok(sec)
+}
+
+/// A length (m) for a message, to the nanometre: `0.2`, not the `0.19999999999999998` of
+/// 0.3 − 0.1.
+fn metres(x: f64) -> String {
+    let s = format!("{x:.9}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
+}
+
+/// Nominal axial stresses of beam element `e` at the section point `point_m` (y, z from the
+/// node line along n1, n2, m) at both ends: `element E end1 sxx`, `element E end2 sxx` (Pa),
+/// each the combination [`beam_fibre_weights`] of that end's [`element_forces`], so linear in
+/// the modes like any other output.
+pub fn beam_stresses(
+    model: &Model,
+    analysis: &ModalAnalysis,
+    e: ElemIdx,
+    point_m: [f64; 2],
+) -> Result<Vec<OutputCoefficients>, ModelError> {
+    let el = &model.elements[e];
+    let sec = beam_stress_section(model, e, point_m)
+        .map_err(|m| ModelError::new(Some(&el.loc), Some(el.id.to_string()), m))?;
+    let w = beam_fibre_weights(&sec, point_m);
+    let forces = element_forces(model, analysis, e)?;
+    let id = el.id.0;
+    Ok((0..2)
+        .map(|end| OutputCoefficients {
+            name: format!("element {id} end{} sxx", end + 1),
+            quantity: Quantity::Stress,
+            derivative: 0,
+            modal: (0..analysis.modes.len())
+                .map(|rho| (0..6).map(|k| w[k] * forces[6 * end + k].modal[rho]).sum())
+                .collect(),
             direct: [0.0; 6],
         })
         .collect())

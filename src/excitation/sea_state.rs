@@ -81,6 +81,10 @@ pub fn grid(
     Ok(out)
 }
 
+/// Relative difference of a probability or percent table's sum from 1 (100) taken as
+/// round-off, normalised without a word.
+const SUM_ROUND_OFF: f64 = 1e-9;
+
 /// A scatter diagram: probabilities of (Hs, Tp) cells, normalised to sum 1 on load.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScatterDiagram {
@@ -92,13 +96,19 @@ pub struct ScatterDiagram {
     pub probability: Vec<Vec<f64>>,
     /// Sum of the raw table values before normalisation.
     pub raw_sum: f64,
+    /// For a probability or percent table whose sum is within the 1 % tolerance but not
+    /// 1 (100 %) to round-off: what was normalised, `FILE: the values sum to S, not 1:
+    /// normalised`, for the caller to report as a warning. `None` for count tables and for
+    /// sums within 1e-9 (relative) of 1 or 100.
+    pub normalised: Option<String>,
 }
 
 impl ScatterDiagram {
     /// Parses a scatter diagram. Header `values` = probability | percent | count (required).
     /// Column-name row: `hs_m` then the Tp class values (s); each row: Hs (m) then the values
     /// (≥ 0). Percent and probability tables must sum to 100 % / 1 within 1 %; all are
-    /// normalised to sum 1.
+    /// normalised to sum 1 (a percent or probability table that needed it says so in
+    /// [`Self::normalised`]).
     pub fn parse(file: &str, text: &str) -> Result<Self, TableError> {
         let t = Table::parse(file, text, &["values"])?;
         let e = t.require("values", "probability, percent or count")?;
@@ -146,6 +156,7 @@ impl ScatterDiagram {
                 message: "all scatter-diagram values are zero".into(),
             });
         }
+        let mut normalised = None;
         if let Some(x) = expect {
             if (raw_sum - x).abs() > 0.01 * x {
                 return Err(TableError::File {
@@ -153,9 +164,17 @@ impl ScatterDiagram {
                     message: format!("values sum to {raw_sum}, expected {x} (within 1 %)"),
                 });
             }
+            // Round-off of a sum of a few hundred printed values is ~1e-14; a table printed
+            // to a few digits is off by ≥ 1e-6. Only the latter is news for the user.
+            if (raw_sum - x).abs() > SUM_ROUND_OFF * x {
+                normalised = Some(format!(
+                    "{file}: the {} values sum to {raw_sum}, not {x}: normalised (within the 1 % tolerance)",
+                    e.value
+                ));
+            }
         }
         let probability = raw.iter().map(|r| r.iter().map(|v| v / raw_sum).collect()).collect();
-        Ok(Self { hs_m, tp_s, probability, raw_sum })
+        Ok(Self { hs_m, tp_s, probability, raw_sum, normalised })
     }
 
     /// Reads a scatter-diagram file.

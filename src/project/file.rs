@@ -156,6 +156,11 @@ pub enum OutputQuantity {
     /// Membrane + bending stresses of a shell (S4, S4R, S3) at the element centroid: σxx, σyy,
     /// τxy on the bottom, mid and top surfaces in the element frame (Pa).
     ShellStress,
+    /// Nominal axial stress of a two-node beam (B31, B33 with a `*BEAM SECTION` or `*BEAM
+    /// GENERAL SECTION`) at a point (y, z) of its section at an element end, from the section
+    /// forces and the section's A, I (Pa): σ = N/A + M_y z/I_yy − M_z y/I_zz about the
+    /// centroid (`crate::outputs::beam_fibre_weights`).
+    BeamStress,
 }
 
 /// A section-force component in the element frame (t along the axis from end 1 to end 2,
@@ -226,6 +231,9 @@ pub struct OutputSpec {
     /// that cannot provide them is an error rather than reduced to its axial force.
     #[serde(skip)]
     pub components_given: bool,
+    /// Beam stress: the point (y along n1, z along n2, m) of the section, from the node line.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub point_m: Option<[f64; 2]>,
     /// Allowable value of every output of this entry, in its SI unit (m, rad, m/s², N, N·m):
     /// the critical-outputs ranking reports the expected maximum over it.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -327,6 +335,8 @@ struct RawProject {
     sweeps: Vec<Spanned<RawSweep>>,
     #[serde(rename = "long_term", default)]
     long_terms: Vec<Spanned<super::longterm::RawLongTerm>>,
+    #[serde(rename = "sn_curve", default)]
+    sn_curves: Vec<Spanned<super::longterm::RawSnCurve>>,
 }
 
 #[derive(Deserialize)]
@@ -408,6 +418,7 @@ struct RawOutput {
     dof: Option<DofName>,
     end: Option<u8>,
     component: Option<SectionComponent>,
+    point: Option<Vec<f64>>,
     limit: Option<f64>,
 }
 
@@ -660,9 +671,10 @@ pub fn parse(dir: &Path, file: &Path, text: &str) -> Result<Project, ProjectErro
         }
         sweeps.push(sw);
     }
+    let sn_curves = super::longterm::sn_curves(&cx, &raw.sn_curves)?;
     let mut long_terms: Vec<super::longterm::LongTermSpec> = Vec::new();
     for l in &raw.long_terms {
-        let spec = super::longterm::spec(&cx, l, &cases, &outputs)?;
+        let spec = super::longterm::spec(&cx, l, &cases, &outputs, &sn_curves)?;
         if long_terms.iter().any(|x| x.name == spec.name) {
             return Err(
                 cx.err_at(&l.span(), format!("[[long_term]] \"{}\": duplicate long-term name", spec.name))
@@ -1016,16 +1028,22 @@ fn output(cx: &Ctx, o: &Spanned<RawOutput>) -> Result<OutputSpec, ProjectError> 
             return Err(err(&format!("limit = {l} must be finite and > 0 (in the output's SI unit)")));
         }
     }
+    if r.point.is_some() && r.quantity != OutputQuantity::BeamStress {
+        return Err(err("point applies to quantity = \"beam_stress\" only"));
+    }
     if r.quantity == OutputQuantity::SectionForce {
         return section_force_output(r, err, cx.loc(&span));
     }
     if r.quantity == OutputQuantity::ShellStress {
         return shell_stress_output(r, err, cx.loc(&span));
     }
+    if r.quantity == OutputQuantity::BeamStress {
+        return beam_stress_output(r, err, cx.loc(&span));
+    }
     if r.element.is_some() || r.elset.is_some() || r.end.is_some() || r.component.is_some() {
         return Err(err(
-            "element and elset apply to quantity = \"section_force\" or \"shell_stress\" only; end and \
-             component to \"section_force\" only",
+            "element and elset apply to quantity = \"section_force\", \"shell_stress\" or \"beam_stress\" \
+             only; end to \"section_force\" and \"beam_stress\"; component to \"section_force\" only",
         ));
     }
     let target = match (r.node, &r.nset, r.quantity) {
@@ -1062,6 +1080,7 @@ fn output(cx: &Ctx, o: &Spanned<RawOutput>) -> Result<OutputSpec, ProjectError> 
         ends: Vec::new(),
         components: Vec::new(),
         components_given: false,
+        point_m: None,
         limit: r.limit,
         loc: cx.loc(&span),
     })
@@ -1093,6 +1112,58 @@ fn shell_stress_output(
         ends: Vec::new(),
         components: Vec::new(),
         components_given: false,
+        point_m: None,
+        limit: r.limit,
+        loc,
+    })
+}
+
+/// `quantity = "beam_stress"`: element or elset, the section point `point = [y, z]` (m,
+/// required), optional end (1 | 2, default both). One unit (Pa), so a limit applies to each.
+fn beam_stress_output(
+    r: &RawOutput,
+    err: impl Fn(&str) -> ProjectError,
+    loc: Loc,
+) -> Result<OutputSpec, ProjectError> {
+    if r.node.is_some() || r.nset.is_some() || r.dof.is_some() || r.component.is_some() {
+        return Err(err(
+            "beam_stress takes element or elset, point and end (not node, nset, dof or component): it gives \
+             the nominal axial stress at the section point",
+        ));
+    }
+    let target = match (r.element, &r.elset) {
+        (Some(e), None) => OutputTarget::Element(e),
+        (None, Some(s)) => OutputTarget::Elset(s.clone()),
+        _ => return Err(err("beam_stress: give exactly one of element (id) and elset")),
+    };
+    let point = match r.point.as_deref() {
+        None => {
+            return Err(err(
+                "beam_stress: give point = [y, z], the section point (m) along the section axes n1, n2 from \
+                 the beam's node line",
+            ));
+        }
+        Some(&[y, z]) if y.is_finite() && z.is_finite() => [y, z],
+        Some(p) => {
+            return Err(err(&format!(
+                "point = {p:?}: expected two finite numbers [y, z] (m) along the section axes n1, n2"
+            )));
+        }
+    };
+    let ends = match r.end {
+        None => vec![1, 2],
+        Some(e @ (1 | 2)) => vec![e],
+        Some(e) => return Err(err(&format!("end = {e}: an element end is 1 or 2"))),
+    };
+    Ok(OutputSpec {
+        name: r.name.clone(),
+        target,
+        quantity: OutputQuantity::BeamStress,
+        dofs: Vec::new(),
+        ends,
+        components: Vec::new(),
+        components_given: false,
+        point_m: Some(point),
         limit: r.limit,
         loc,
     })
@@ -1136,6 +1207,7 @@ fn section_force_output(
         ends,
         components,
         components_given: r.component.is_some(),
+        point_m: None,
         limit: r.limit,
         loc,
     })

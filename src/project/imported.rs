@@ -418,6 +418,12 @@ fn requests(front: &ImportedFront, o: &OutputSpec) -> Result<Vec<OutputRequest>,
                 }
             }
         }
+        OutputQuantity::BeamStress => {
+            return Err("beam_stress is computed from a beam's section forces and its *BEAM SECTION (A, I) \
+                        in a model deckspec solves; imported modes carry neither the section nor that stress: \
+                        ask for quantity = \"section_force\""
+                .into());
+        }
         OutputQuantity::ShellStress => {
             use crate::element::shell::stress::{COMPONENTS, SURFACES};
             let elements = output_elements(front, o)?;

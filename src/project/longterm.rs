@@ -22,6 +22,16 @@
 //! thickness_mm = 30                  # optional thickness correction
 //! method = "dirlik"                  # reported method (all five are computed)
 //! design_fatigue_factor = 2          # default 1: utilisation = DFF × damage
+//!
+//! [[sn_curve]]                       # a user-defined S-N curve, named in sn_curve = "…"
+//! name = "my-D"
+//! m1 = 3                             # slope up to the knee (everywhere for one slope)
+//! log_a1 = 12.164                    # log₁₀ ā₁, Δσ in MPa
+//! n_knee = 1e7                       # optional: cycles at the knee, then m2 is required
+//! m2 = 5
+//! log_a2 = 15.606                    # optional: derived by continuity at the knee if absent
+//! thickness_exponent = 0.2           # default 0 (no thickness correction)
+//! reference_thickness_mm = 25        # default 25
 //! ```
 //!
 //! Each cell is the case itself with Hs, Tp and the heading put in and gives the moments the
@@ -123,12 +133,128 @@ pub(super) struct RawLongTerm {
     fatigue: Vec<Spanned<RawFatigue>>,
 }
 
+/// A `[[sn_curve]]` as written.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSnCurve {
+    name: Spanned<String>,
+    m1: Spanned<f64>,
+    log_a1: Spanned<f64>,
+    n_knee: Option<Spanned<f64>>,
+    m2: Option<Spanned<f64>>,
+    log_a2: Option<Spanned<f64>>,
+    thickness_exponent: Option<Spanned<f64>>,
+    reference_thickness_mm: Option<Spanned<f64>>,
+}
+
+/// Validates the `[[sn_curve]]` tables: a name that is not a DNV-RP-C203 detail category
+/// (compared without case: `d` would read as `D`) nor another user curve's; m₁ (and m₂)
+/// finite and > 0; a knee needs m₂ and m₂ a knee; a given log ā₂ continuous with the first
+/// segment at the knee to the rounding of logs printed to three decimals
+/// ([`crate::response::fatigue::sn::knee_tolerance`]), else it is derived by continuity.
+pub(super) fn sn_curves(cx: &Ctx, raw: &[Spanned<RawSnCurve>]) -> Result<Vec<SnCurve>, ProjectError> {
+    use crate::response::fatigue::sn::{DNV_AIR, DNV_T_REF_M};
+    let mut out: Vec<SnCurve> = Vec::new();
+    for t in raw {
+        let r = t.get_ref();
+        let name = r.name.get_ref();
+        let head = format!("[[sn_curve]] \"{name}\"");
+        if name.trim().is_empty() {
+            return Err(cx.err_at(&r.name.span(), "[[sn_curve]]: name is empty"));
+        }
+        if let Some(b) = DNV_AIR.iter().find(|b| b.name.eq_ignore_ascii_case(name)) {
+            return Err(cx.err_at(
+                &r.name.span(),
+                format!(
+                    "{head}: the name is the DNV-RP-C203 curve {} (built in, with environment = …): choose \
+                     another name",
+                    b.name
+                ),
+            ));
+        }
+        if out.iter().any(|c| c.name == *name) {
+            return Err(cx.err_at(&r.name.span(), format!("{head}: duplicate S-N curve name")));
+        }
+        let positive = |v: &Spanned<f64>, key: &str, what: &str| -> Result<f64, ProjectError> {
+            let x = *v.get_ref();
+            if x.is_finite() && x > 0.0 {
+                Ok(x)
+            } else {
+                Err(cx.err_at(&v.span(), format!("{head}: {key} = {x}: {what} must be finite and > 0")))
+            }
+        };
+        let m1 = positive(&r.m1, "m1", "the slope")?;
+        let log_a1 = *r.log_a1.get_ref();
+        if !log_a1.is_finite() {
+            return Err(cx.err_at(&r.log_a1.span(), format!("{head}: log_a1 = {log_a1} is not finite")));
+        }
+        let knee = match (&r.n_knee, &r.m2) {
+            (None, None) => None,
+            (Some(n), Some(m2)) => {
+                let n_knee = *n.get_ref();
+                if !(n_knee.is_finite() && n_knee > 1.0) {
+                    return Err(cx.err_at(
+                        &n.span(),
+                        format!("{head}: n_knee = {n_knee}: the cycles at the knee must be finite and > 1"),
+                    ));
+                }
+                Some((n_knee, positive(m2, "m2", "the second slope")?))
+            }
+            (Some(n), None) => {
+                return Err(cx.err_at(
+                    &n.span(),
+                    format!("{head}: n_knee without m2: give the slope beyond the knee"),
+                ));
+            }
+            (None, Some(m2)) => {
+                return Err(cx.err_at(
+                    &m2.span(),
+                    format!("{head}: m2 without n_knee: give the cycles at the knee (DNV-RP-C203: 1e7 in air, 1e6 in seawater)"),
+                ));
+            }
+        };
+        let k = match &r.thickness_exponent {
+            None => 0.0,
+            Some(v) => {
+                let x = *v.get_ref();
+                if !(x.is_finite() && x >= 0.0) {
+                    return Err(cx.err_at(
+                        &v.span(),
+                        format!("{head}: thickness_exponent = {x}: the exponent k must be finite and ≥ 0"),
+                    ));
+                }
+                x
+            }
+        };
+        let t_ref_m = match &r.reference_thickness_mm {
+            None => DNV_T_REF_M,
+            Some(v) => positive(v, "reference_thickness_mm", "the reference thickness (mm)")? * 1e-3,
+        };
+        let at_table =
+            |e: crate::response::longterm::LongTermError| cx.err_at(&t.span(), format!("{head}: {e}"));
+        let mut curve = SnCurve::user(name, m1, log_a1, knee, k, t_ref_m).map_err(at_table)?;
+        if let Some(a2) = &r.log_a2 {
+            if knee.is_none() {
+                return Err(cx.err_at(
+                    &a2.span(),
+                    format!("{head}: log_a2 without n_knee and m2: a one-slope curve has log_a1 only"),
+                ));
+            }
+            curve = curve
+                .with_log_a2(*a2.get_ref())
+                .map_err(|e| cx.err_at(&a2.span(), format!("{head}: log_a2: {e}")))?;
+        }
+        out.push(curve);
+    }
+    Ok(out)
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawFatigue {
     output: Spanned<String>,
     sn_curve: Spanned<String>,
-    environment: Option<Environment>,
+    environment: Option<Spanned<Environment>>,
     scf: Option<Spanned<f64>>,
     thickness_mm: Option<Spanned<f64>>,
     method: Option<DamageMethod>,
@@ -145,6 +271,7 @@ fn quantity_key(q: OutputQuantity) -> &'static str {
         OutputQuantity::BaseForce => "base_force",
         OutputQuantity::SectionForce => "section_force",
         OutputQuantity::ShellStress => "shell_stress",
+        OutputQuantity::BeamStress => "beam_stress",
     }
 }
 
@@ -154,6 +281,7 @@ pub(super) fn spec(
     l: &Spanned<RawLongTerm>,
     cases: &[CaseSpec],
     outputs: &[OutputSpec],
+    user_curves: &[SnCurve],
 ) -> Result<LongTermSpec, ProjectError> {
     let span = l.span();
     let r = l.get_ref();
@@ -281,12 +409,12 @@ pub(super) fn spec(
                 ),
             ));
         };
-        if out.quantity != OutputQuantity::ShellStress {
+        if !matches!(out.quantity, OutputQuantity::ShellStress | OutputQuantity::BeamStress) {
             return Err(cx.err_at(
                 &raw.output.span(),
                 format!(
                     "{fhead}: output \"{name}\" is quantity = \"{}\", not a stress: fatigue needs a stress \
-                     output (quantity = \"shell_stress\", Pa)",
+                     output (quantity = \"shell_stress\" or \"beam_stress\", Pa)",
                     quantity_key(out.quantity)
                 ),
             ));
@@ -294,9 +422,32 @@ pub(super) fn spec(
         if fatigue.iter().any(|q| q.output == *name) {
             return Err(cx.err_at(&f.span(), format!("{fhead}: fatigue of this output is asked twice")));
         }
-        let env = raw.environment.unwrap_or(Environment::Air);
-        let curve = SnCurve::dnv(raw.sn_curve.get_ref(), env)
-            .map_err(|e| cx.err_at(&raw.sn_curve.span(), format!("{fhead}: sn_curve: {e}")))?;
+        let curve_name = raw.sn_curve.get_ref();
+        let curve = if let Some(u) = user_curves.iter().find(|c| c.name == *curve_name) {
+            if let Some(env) = &raw.environment {
+                return Err(cx.err_at(
+                    &env.span(),
+                    format!(
+                        "{fhead}: environment applies to the DNV-RP-C203 curves; \"{curve_name}\" is a \
+                         [[sn_curve]] (its m and log a are for its own environment)"
+                    ),
+                ));
+            }
+            u.clone()
+        } else {
+            let env = raw.environment.as_ref().map_or(Environment::Air, |e| *e.get_ref());
+            SnCurve::dnv(curve_name, env).map_err(|e| {
+                let also = if user_curves.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        ", or a [[sn_curve]]: {}",
+                        user_curves.iter().map(|c| format!("\"{}\"", c.name)).collect::<Vec<_>>().join(", ")
+                    )
+                };
+                cx.err_at(&raw.sn_curve.span(), format!("{fhead}: sn_curve: {e}{also}"))
+            })?
+        };
         let positive =
             |v: &Option<Spanned<f64>>, key: &str, what: &str| -> Result<Option<f64>, ProjectError> {
                 match v {

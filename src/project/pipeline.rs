@@ -200,6 +200,8 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
             OutputTarget::Element(_) | OutputTarget::Elset(_) => {
                 if o.quantity == OutputQuantity::ShellStress {
                     shell_stress_elements(project, model, o)?;
+                } else if o.quantity == OutputQuantity::BeamStress {
+                    beam_stress_elements(project, model, o)?;
                 } else {
                     section_force_elements(project, model, o)?;
                 }
@@ -272,6 +274,62 @@ pub fn section_force_elements(
             other.name()
         )),
     })
+}
+
+/// The elements of a `beam_stress` output, checked: they exist, are two-node beams with a
+/// `*BEAM SECTION` or `*BEAM GENERAL SECTION`, and the point lies in each one's section
+/// ([`crate::outputs::beam_stress_section`]).
+pub fn beam_stress_elements(
+    project: &Project,
+    model: &Model,
+    o: &OutputSpec,
+) -> Result<Vec<crate::model::ElemIdx>, ProjectError> {
+    let point = beam_point(project, o)?;
+    let elements = checked_output_elements(project, model, o, |_| Ok(()))?;
+    for &e in &elements {
+        crate::outputs::beam_stress_section(model, e, point).map_err(|msg| {
+            ProjectError::Input(format!("{}: [[output]] \"{}\": {msg}", project.at(o.loc), o.name))
+        })?;
+    }
+    Ok(elements)
+}
+
+fn beam_point(project: &Project, o: &OutputSpec) -> Result<[f64; 2], ProjectError> {
+    o.point_m.ok_or_else(|| {
+        ProjectError::Input(format!(
+            "{}: [[output]] \"{}\": beam_stress without a point",
+            project.at(o.loc),
+            o.name
+        ))
+    })
+}
+
+/// The beam-stress outputs of one `[[output]]`: per element, per end, the nominal axial
+/// stress at the point, named `<name> end1 sxx` (one element) or `<name> element 12 end1
+/// sxx` (a set).
+fn beam_stress_outputs(
+    project: &Project,
+    model: &Model,
+    analysis: &ModalAnalysis,
+    o: &OutputSpec,
+) -> Result<Vec<OutputCoefficients>, ProjectError> {
+    let point = beam_point(project, o)?;
+    let elements = beam_stress_elements(project, model, o)?;
+    let several = elements.len() > 1;
+    let mut out = Vec::new();
+    for e in elements {
+        let id = model.elements[e].id.0;
+        let both = crate::outputs::beam_stresses(model, analysis, e, point).map_err(|err| {
+            ProjectError::Input(format!("{}: [[output]] \"{}\": {err}", project.at(o.loc), o.name))
+        })?;
+        let prefix = if several { format!("{} element {id}", o.name) } else { o.name.clone() };
+        for &end in &o.ends {
+            let mut c = both[usize::from(end) - 1].clone();
+            c.name = format!("{prefix} end{end} sxx");
+            out.push(c);
+        }
+    }
+    Ok(out)
 }
 
 /// The elements of a `shell_stress` output, checked: they exist and are shells.
@@ -489,6 +547,11 @@ pub fn basis_stage_with_limits(
             limits.resize(outs.len(), o.limit);
             continue;
         }
+        if o.quantity == OutputQuantity::BeamStress {
+            outs.extend(beam_stress_outputs(project, model, analysis, o)?);
+            limits.resize(outs.len(), o.limit);
+            continue;
+        }
         let nodes: Vec<NodeIdx> = match &o.target {
             OutputTarget::Node(id) => model.node_index(*id).into_iter().collect(),
             OutputTarget::Nset(s) => model.node_set(s).map(std::borrow::Cow::into_owned).unwrap_or_default(),
@@ -558,7 +621,7 @@ pub fn basis_stage_with_limits(
                     }
                 }
             }
-            OutputQuantity::SectionForce | OutputQuantity::ShellStress => {}
+            OutputQuantity::SectionForce | OutputQuantity::ShellStress | OutputQuantity::BeamStress => {}
         }
         limits.resize(outs.len(), o.limit);
     }
@@ -1525,9 +1588,14 @@ impl Pipeline {
             }
         }
         for spec in &project.long_terms {
-            crate::excitation::sea_state::ScatterDiagram::parse(&show(&spec.scatter), &read(&spec.scatter)?)
-                .map_err(|e| ProjectError::Input(e.to_string()))?;
+            let d = crate::excitation::sea_state::ScatterDiagram::parse(
+                &show(&spec.scatter),
+                &read(&spec.scatter)?,
+            )
+            .map_err(|e| ProjectError::Input(e.to_string()))?;
             warnings.extend(spec.warnings.iter().cloned());
+            // the same words as the run's (`CellSet::from_scatter` carries them there)
+            warnings.extend(d.normalised.map(|m| format!("warning: [[long_term]] \"{}\": {m}", spec.name)));
         }
         Ok(CheckReport { warnings, mesh_quality })
     }

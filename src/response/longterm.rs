@@ -229,6 +229,7 @@ impl CellSet {
                 }
             }
         }
+        warnings.extend(scatter.normalised.iter().cloned());
         let mut set = Self::new(cells)?;
         set.warnings.splice(0..0, warnings);
         set.layout = Some(CellLayout { headings: h.len(), hs: scatter.hs_m.len(), tp: scatter.tp_s.len() });

@@ -362,7 +362,7 @@ fn bad_long_term_tables_are_errors_at_their_line() {
     assert_eq!(
         load_error(&format!("{HEAD}\n[[long_term.fatigue]]\noutput = \"tip\"\nsn_curve = \"D\"\n"), three),
         "P:38:10: [[long_term]] \"L\" fatigue \"tip\": output \"tip\" is quantity = \"displacement\", not a \
-         stress: fatigue needs a stress output (quantity = \"shell_stress\", Pa)"
+         stress: fatigue needs a stress output (quantity = \"shell_stress\" or \"beam_stress\", Pa)"
     );
     assert_eq!(
         load_error(&format!("{HEAD}\n[[long_term.fatigue]]\noutput = \"weld\"\nsn_curve = \"D\"\n"), three),
@@ -405,4 +405,343 @@ fn probabilities_not_summing_to_one_are_normalised_with_a_warning() {
     // `deckspec check` reports it.
     let report = Pipeline::new().check(&p).expect("check");
     assert!(report.warnings.iter().any(|x| x.replace(&shown, "P") == w[0]), "{:?}", report.warnings);
+}
+
+/// The moments of every basis output in the run's first case (its deck PSD through the
+/// same engine, as in the one-cell test above: what a one-cell set's cell gives).
+fn case_moments(r: &deckspec::project::RunResult) -> Vec<deckspec::response::stats::Moments> {
+    let a = &r.artefacts;
+    let Excitation::Psd(deck) = &a.excitations[0].excitation else { panic!("a PSD case") };
+    let opts = PsdOptions {
+        grid: deckspec::response::grid::GridOptions {
+            coverage: deckspec::response::grid::CoveragePolicy::Zero,
+            ..Default::default()
+        },
+        check_convergence: true,
+        ..PsdOptions::default()
+    };
+    let engine = PsdEngine::new(&a.basis, deck, &a.xi, &opts).expect("engine");
+    engine.moments_many(&a.basis.outputs).expect("moments")
+}
+
+/// The strip with an arm: a B31 of CIRC r = 0.02 m from the plate's tip corner (node 10) up
+/// to node 12, 0.5 m above it, with 20 kg there (the post of `INP` is clamped at both ends
+/// and carries nothing).
+fn arm_project(extra: &str, scatter: &str) -> (tempfile::TempDir, PathBuf) {
+    let (tmp, dir) = project(extra, scatter);
+    let inp = INP
+        .replace("11, 0, 0, 1.0\n", "11, 0, 0, 1.0\n12, 1.0, 0, 0.5\n")
+        .replace("30, 10\n", "30, 10\n31, 12\n*ELEMENT, TYPE=B31, ELSET=ARM\n21, 10, 12\n")
+        .replace(
+            "*MASS, ELSET=TIP",
+            "*BEAM SECTION, ELSET=ARM, MATERIAL=STEEL, SECTION=CIRC\n0.02\n1., 0., 0.\n*MASS, ELSET=TIP",
+        );
+    assert_eq!(inp.matches("21, 10, 12").count(), 1);
+    std::fs::write(dir.join("plate.inp"), inp).expect("write inp");
+    (tmp, dir)
+}
+
+/// The arm's nominal axial stress (t = z, n1 = x, n2 = y) at y = 0.02 m: its surface on the
+/// +x side.
+const POST_STRESS: &str = r#"
+[[output]]
+name = "post"
+element = 21
+quantity = "beam_stress"
+point = [0.02, 0.0]
+"#;
+
+#[test]
+fn a_user_curve_equal_to_a_built_in_one_gives_the_same_damage() {
+    // DNV-RP-C203 D in air as printed: m = 3, log ā₁ = 12.164 to 10⁷ cycles, then m = 5 with
+    // log ā₂ = 15.606 (given, within the knee's rounding), k = 0.2, t_ref = 25 mm.
+    let curve = "[[sn_curve]]\nname = \"my-D\"\nm1 = 3\nlog_a1 = 12.164\nn_knee = 1e7\nm2 = 5\n\
+                 log_a2 = 15.606\nthickness_exponent = 0.2\nreference_thickness_mm = 25\n";
+    let set = |name: &str, sn: &str| {
+        format!(
+            "[[long_term]]\nname = \"{name}\"\ncase = \"sea\"\nscatter = \"scatter.csv\"\nheadings_deg = [0, 60, 120]\n\
+             [[long_term.fatigue]]\noutput = \"root\"\nsn_curve = \"{sn}\"\nthickness_mm = 40\nscf = 1.3\n\
+             [[long_term.fatigue]]\noutput = \"post\"\nsn_curve = \"{sn}\"\n"
+        )
+    };
+    let scatter = "# values = probability\nhs_m,5,7,9\n1,0.2,0.1,0\n3,0.1,0.4,0.1\n5,0,0.05,0.05\n";
+    let (_tmp, dir) = arm_project(
+        &format!("{POST_STRESS}\n{curve}\n{}\n{}", set("built in", "D"), set("user", "my-D")),
+        scatter,
+    );
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r = p.run(&load(&dir).expect("project loads"), None).expect("run");
+    let (dnv, user) = (&r.long_term[0].report, &r.long_term[1].report);
+    let mut checked = 0;
+    for (a, b) in dnv.outputs.iter().zip(&user.outputs) {
+        assert_eq!(a.name, b.name);
+        let (Some(fa), Some(fb)) = (&a.fatigue, &b.fatigue) else {
+            assert!(a.fatigue.is_none() && b.fatigue.is_none(), "{}", a.name);
+            continue;
+        };
+        assert_eq!(fa.sn_curve, "DNV-RP-C203 D (in air)");
+        assert_eq!(fb.sn_curve, "my-D");
+        // The same curve numbers, the same arithmetic: 1e-12 is the brief's bound (they are
+        // equal to the bit in practice).
+        let m = |f: &deckspec::response::longterm::report::FatigueReport| {
+            [
+                f.methods.narrow_band,
+                f.methods.wirsching_light,
+                f.methods.dirlik,
+                f.methods.benasciutti_tovo,
+                f.methods.zhao_baker,
+                f.equivalent_stress_range_pa,
+            ]
+        };
+        for (x, y) in m(fa).into_iter().zip(m(fb)) {
+            assert!(x > 0.0 && (x - y).abs() <= 1e-12 * x, "{}: {x} vs {y}", a.name);
+        }
+        checked += 1;
+    }
+    // nine shell stresses of the root and the post's two ends
+    assert_eq!(checked, 11);
+}
+
+#[test]
+fn a_one_slope_user_curve_gives_miles_closed_form() {
+    // m = 4, log ā = 13.2 (Δσ in MPa), k = 0.25 over t_ref = 20 mm, applied at 40 mm: the
+    // hot-spot stress is SCF · 2^0.25 · σ. Narrow band (Miles 1954):
+    // D = T ν₀⁺ (2√2 σ_hs)^m Γ(1 + m/2) / ā, Γ(3) = 2.
+    let set = r#"
+[[sn_curve]]
+name = "m4"
+m1 = 4
+log_a1 = 13.2
+thickness_exponent = 0.25
+reference_thickness_mm = 20
+
+[[long_term]]
+name = "one cell"
+case = "sea"
+scatter = "scatter.csv"
+headings_deg = [60]
+design_life_years = 25
+operational_fraction = 0.8
+
+[[long_term.fatigue]]
+output = "root"
+sn_curve = "m4"
+scf = 1.5
+thickness_mm = 40
+method = "narrow_band"
+
+[[long_term.fatigue]]
+output = "post"
+sn_curve = "m4"
+scf = 1.5
+thickness_mm = 40
+method = "narrow_band"
+"#;
+    let (_tmp, dir) = arm_project(&format!("{POST_STRESS}\n{set}"), ONE_CELL);
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r = p.run(&load(&dir).expect("project loads"), None).expect("run");
+    let many = case_moments(&r);
+    let lt = &r.long_term[0];
+    let t = 20.0 * SECONDS_PER_YEAR;
+    let mut checked = 0;
+    for (k, o) in lt.report.outputs.iter().enumerate() {
+        let Some(f) = &o.fatigue else { continue };
+        assert_eq!(o.name, r.artefacts.basis.outputs[k].name);
+        assert_eq!(f.sn_curve, "m4");
+        let m = many[k];
+        if m.m0 == 0.0 {
+            continue;
+        }
+        let sigma = 1.5 * 2f64.powf(0.25) * m.m0.sqrt() * 1e-6;
+        let nu0 = (m.m2 / m.m0).sqrt() / (2.0 * PI);
+        let want = t * nu0 * (2.0 * 2f64.sqrt() * sigma).powi(4) * 2.0 / 10f64.powf(13.2);
+        // the same closed form in another order of operations: 1e-12
+        assert!((f.damage - want).abs() <= 1e-12 * want, "{}: {} vs {want}", o.name, f.damage);
+        assert_eq!(f.damage, f.methods.narrow_band);
+        checked += 1;
+    }
+    // the root's stresses with a non-zero σ (txy at mid-surface and the rest) and the post's
+    // two ends
+    assert!(checked >= 8, "{checked} outputs checked");
+    assert!(lt.report.outputs.iter().any(|o| o.name == "post end1 sxx" && o.fatigue.is_some()));
+    // A beam stress is a stress: Pa in the run's JSON, in the cases and in the set.
+    let j = serde_json::to_value(&r).expect("json");
+    let named = |v: &serde_json::Value, name: &str| -> serde_json::Value {
+        v.as_array().expect("array").iter().find(|o| o["name"] == name).cloned().expect(name)
+    };
+    assert_eq!(named(&j["cases"][0]["outputs"], "post end2 sxx")["unit"], "Pa");
+    assert_eq!(named(&j["long_term"][0]["outputs"], "post end1 sxx")["unit"], "Pa");
+}
+
+#[test]
+fn bad_sn_curves_are_errors_at_their_line() {
+    let three = "# values = probability\nhs_m,7\n1,0.5\n3,0.5\n";
+    // [[sn_curve]] on line 32, its keys from line 33.
+    let curve = |body: &str| format!("[[sn_curve]]\nname = \"u\"\n{body}");
+    assert_eq!(
+        load_error("[[sn_curve]]\nname = \"D\"\nm1 = 3\nlog_a1 = 12\n", three),
+        "P:33:8: [[sn_curve]] \"D\": the name is the DNV-RP-C203 curve D (built in, with environment = …): \
+         choose another name"
+    );
+    assert_eq!(
+        load_error("[[sn_curve]]\nname = \"w1\"\nm1 = 3\nlog_a1 = 12\n", three),
+        "P:33:8: [[sn_curve]] \"w1\": the name is the DNV-RP-C203 curve W1 (built in, with environment = …): \
+         choose another name"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 0\nlog_a1 = 12\n"), three),
+        "P:34:6: [[sn_curve]] \"u\": m1 = 0: the slope must be finite and > 0"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = -3\nlog_a1 = 12\n"), three),
+        "P:34:6: [[sn_curve]] \"u\": m1 = -3: the slope must be finite and > 0"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12.164\nn_knee = 1e7\nm2 = -5\n"), three),
+        "P:37:6: [[sn_curve]] \"u\": m2 = -5: the second slope must be finite and > 0"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12.164\nn_knee = 1e7\nm2 = 5\nlog_a2 = 15.7\n"), three),
+        "P:38:10: [[sn_curve]] \"u\": log_a2: S-N curve: user curve 'u': log a₂ = 15.7 leaves a step at the \
+         knee N = 1e7: continuity with m₁ = 3, log a₁ = 12.164 gives log a₂ = 15.6067 (difference 0.0933, \
+         more than 0.00133, the rounding of logs printed to three decimals)"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12.164\nn_knee = 1e7\n"), three),
+        "P:36:10: [[sn_curve]] \"u\": n_knee without m2: give the slope beyond the knee"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12.164\nlog_a2 = 15.606\n"), three),
+        "P:36:10: [[sn_curve]] \"u\": log_a2 without n_knee and m2: a one-slope curve has log_a1 only"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12\nthickness_exponent = -0.1\n"), three),
+        "P:36:22: [[sn_curve]] \"u\": thickness_exponent = -0.1: the exponent k must be finite and ≥ 0"
+    );
+    assert_eq!(
+        load_error(&curve("m = 3\nlog_a1 = 12\n"), three),
+        "P:34:1: unknown key \"m\" in [[sn_curve]] (expected one of name, m1, log_a1, n_knee, m2, log_a2, \
+         thickness_exponent, reference_thickness_mm)"
+    );
+    assert_eq!(
+        load_error(&format!("{}{}", curve("m1 = 3\nlog_a1 = 12\n"), curve("m1 = 4\nlog_a1 = 13\n")), three),
+        "P:37:8: [[sn_curve]] \"u\": duplicate S-N curve name"
+    );
+    // Used from [[long_term.fatigue]]: an unknown name lists the user curves, and the
+    // environment of the DNV tables does not apply to one.
+    let set = |fatigue: &str| {
+        format!(
+            "{}\n{HEAD}\n[[long_term.fatigue]]\noutput = \"root\"\n{fatigue}",
+            curve("m1 = 3\nlog_a1 = 12\n")
+        )
+    };
+    assert_eq!(
+        load_error(&set("sn_curve = \"v\"\n"), three),
+        "P:44:12: [[long_term]] \"L\" fatigue \"root\": sn_curve: S-N curve: 'v' is not a DNV-RP-C203 curve \
+         (in air); expected one of B1, B2, C, C1, C2, D, E, F, F1, F3, G, W1, W2, W3, or a [[sn_curve]]: \"u\""
+    );
+    assert_eq!(
+        load_error(&set("sn_curve = \"u\"\nenvironment = \"seawater_cp\"\n"), three),
+        "P:45:15: [[long_term]] \"L\" fatigue \"root\": environment applies to the DNV-RP-C203 curves; \"u\" is \
+         a [[sn_curve]] (its m and log a are for its own environment)"
+    );
+}
+
+#[test]
+fn a_scatter_normalised_within_its_tolerance_is_a_warning() {
+    // percent, summing to 99.5: within 1 %, normalised, and said so by the run and the check
+    let (_tmp, dir) = project(ONE_CELL_SET, "# values = percent\nhs_m,7\n3,99.5\n4,0\n");
+    let scatter = dir.join("scatter.csv").display().to_string();
+    let want = "warning: [[long_term]] \"one cell\": S: the percent values sum to 99.5, not 100: normalised \
+                (within the 1 % tolerance)";
+    let p = load(&dir).expect("project loads");
+    let mut pl = Pipeline::new();
+    pl.disk_cache = false;
+    let r = pl.run(&p, None).expect("run");
+    let w: Vec<String> = r.long_term[0].warnings.iter().map(|w| w.replace(&scatter, "S")).collect();
+    assert_eq!(w, [want]);
+    let j = serde_json::to_value(&r).expect("json");
+    let jw: Vec<String> = j["long_term"][0]["warnings"]
+        .as_array()
+        .expect("warnings")
+        .iter()
+        .filter_map(|w| w.as_str().map(|w| w.replace(&scatter, "S")))
+        .collect();
+    assert_eq!(jw, [want]);
+    let check = Pipeline::new().check(&p).expect("check");
+    assert!(check.warnings.iter().any(|x| x.replace(&scatter, "S") == want), "{:?}", check.warnings);
+    // A sum that is 1 up to round-off (ten times 0.1 adds up to 0.9999999999999999 in floating
+    // point) is not news.
+    let (_tmp, dir) = project(
+        ONE_CELL_SET,
+        "# values = probability\nhs_m,5,6,7,8,9\n3,0.1,0.1,0.1,0.1,0.1\n4,0.1,0.1,0.1,0.1,0.1\n",
+    );
+    let d = deckspec::excitation::sea_state::ScatterDiagram::read(&dir.join("scatter.csv")).expect("parses");
+    assert!(d.raw_sum != 1.0 && d.normalised.is_none(), "{}", d.raw_sum);
+    let r = Pipeline::new().check(&load(&dir).expect("loads")).expect("check");
+    assert!(r.warnings.iter().all(|w| !w.contains("normalised")), "{:?}", r.warnings);
+}
+
+#[test]
+fn bad_beam_stress_outputs_are_errors_with_their_place() {
+    let three = "# values = probability\nhs_m,7\n1,0.5\n3,0.5\n";
+    // Load-time errors: the [[output]] table on line 32.
+    let out = |body: &str| format!("[[output]]\nname = \"b\"\nquantity = \"beam_stress\"\n{body}");
+    assert_eq!(
+        load_error(&out("element = 20\n"), three),
+        "P:32:1: [[output]] \"b\": beam_stress: give point = [y, z], the section point (m) along the section \
+         axes n1, n2 from the beam's node line"
+    );
+    assert_eq!(
+        load_error(&out("element = 20\npoint = [0.01, 0.0, 0.0]\n"), three),
+        "P:32:1: [[output]] \"b\": point = [0.01, 0.0, 0.0]: expected two finite numbers [y, z] (m) along the \
+         section axes n1, n2"
+    );
+    assert_eq!(
+        load_error(&out("element = 20\npoint = [0.01, 0.0]\ncomponent = \"my\"\n"), three),
+        "P:32:1: [[output]] \"b\": beam_stress takes element or elset, point and end (not node, nset, dof or \
+         component): it gives the nominal axial stress at the section point"
+    );
+    assert_eq!(
+        load_error(&out("element = 20\npoint = [0.01, 0.0]\nend = 3\n"), three),
+        "P:32:1: [[output]] \"b\": end = 3: an element end is 1 or 2"
+    );
+    assert_eq!(
+        load_error(
+            "[[output]]\nname = \"b\"\nquantity = \"section_force\"\nelement = 20\npoint = [0, 0]\n",
+            three
+        ),
+        "P:32:1: [[output]] \"b\": point applies to quantity = \"beam_stress\" only"
+    );
+    // Model errors, at the run's check of the outputs.
+    let run_error = |body: &str| -> String {
+        let (_tmp, dir) = project(&out(body), three);
+        let shown = dir.join("project.toml").display().to_string();
+        let p = load(&dir).expect("project loads");
+        match Pipeline::new().check(&p) {
+            Err(e) => e.to_string().replace(&shown, "P"),
+            Ok(_) => panic!("no error for {body}"),
+        }
+    };
+    assert_eq!(
+        run_error("element = 1\npoint = [0, 0]\n"),
+        "P:32:1: [[output]] \"b\": element 1 is S4: beam stresses are available for two-node beams (B31, B33) \
+         with a *BEAM SECTION or *BEAM GENERAL SECTION"
+    );
+    assert_eq!(
+        run_error("element = 30\npoint = [0, 0]\n"),
+        "P:32:1: [[output]] \"b\": element 30 is MASS: beam stresses are available for two-node beams (B31, B33) \
+         with a *BEAM SECTION or *BEAM GENERAL SECTION"
+    );
+    assert_eq!(
+        run_error("element = 20\npoint = [50, 0]\n"),
+        "P:32:1: [[output]] \"b\": point [y, z] = [50, 0] m lies outside the CIRC section of element 20 (y² + \
+         z² ≤ r², r = 0.05 m); y is along n1, z along n2, from the node line, in metres"
+    );
+    assert_eq!(
+        run_error("element = 99\npoint = [0, 0]\n"),
+        "P:32:1: [[output]] \"b\": element 99 is not in the model"
+    );
 }

@@ -330,8 +330,8 @@ fn bad_section_force_outputs_are_errors_with_their_place() {
         ),
         (
             "\n[[output]]\nname = \"x\"\nelement = 1\nquantity = \"displacement\"\n",
-            "[[output]] \"x\": element and elset apply to quantity = \"section_force\" or \"shell_stress\" only; \
-             end and component to \"section_force\" only",
+            "[[output]] \"x\": element and elset apply to quantity = \"section_force\", \"shell_stress\" or \
+             \"beam_stress\" only; end to \"section_force\" and \"beam_stress\"; component to \"section_force\" only",
         ),
         (
             "\n[[output]]\nname = \"x\"\nelement = 1\nquantity = \"section_force\"\nlimit = 5.0\n",

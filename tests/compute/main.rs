@@ -6,6 +6,7 @@ mod common;
 
 mod beam_quadratic;
 mod beam_sections;
+mod beam_stress;
 mod drilling_warning;
 mod eigen_memory;
 mod eigen_solver;

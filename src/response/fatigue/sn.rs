@@ -194,6 +194,25 @@ pub struct SnCurve {
     pub t_ref_m: f64,
 }
 
+/// Half a unit in the third decimal: the rounding of a log₁₀ ā printed to three decimals,
+/// as the DNV-RP-C203 tables print them.
+pub const LOG_A_ROUNDING: f64 = 0.0005;
+
+/// log₁₀ ā₂ of the segment of slope `m2` that meets the first segment (`m1`, `log_a1`) at
+/// `n_knee` cycles: log ā₂ = log N_knee + m₂ (log ā₁ − log N_knee)/m₁ (DNV-RP-C203 derives
+/// its second intercepts this way).
+pub fn continuous_log_a2(m1: f64, log_a1: f64, n_knee: f64, m2: f64) -> f64 {
+    let ln = n_knee.log10();
+    ln + m2 * (log_a1 - ln) / m1
+}
+
+/// How far a given log ā₂ may lie from [`continuous_log_a2`] when both intercepts are printed
+/// to three decimals: the given one carries ±[`LOG_A_ROUNDING`], the derived one m₂/m₁ times
+/// the rounding of log ā₁, so (1 + m₂/m₁)·0.0005 (0.00133 for m₁ = 3, m₂ = 5).
+pub fn knee_tolerance(m1: f64, m2: f64) -> f64 {
+    (1.0 + m2 / m1) * LOG_A_ROUNDING
+}
+
 fn curve_error(msg: String) -> LongTermError {
     LongTermError::SnCurve(msg)
 }
@@ -264,8 +283,7 @@ impl SnCurve {
                         "{head}: second slope m₂ = {m2} must be finite and > 0"
                     )));
                 }
-                let ln = n_knee.log10();
-                Some(SecondSlope { m2, log_a2: ln + m2 * (log_a1 - ln) / m1, n_knee })
+                Some(SecondSlope { m2, log_a2: continuous_log_a2(m1, log_a1, n_knee, m2), n_knee })
             }
         };
         Ok(Self {
@@ -277,6 +295,36 @@ impl SnCurve {
             thickness_exponent,
             t_ref_m,
         })
+    }
+
+    /// The curve with its second intercept log ā₂ as given (Δσ in MPa) instead of the one
+    /// derived by continuity, as the RP's tables give it: it must be finite and within
+    /// [`knee_tolerance`] of the continuous one, i.e. the two segments meet at the knee to the
+    /// rounding of logs printed to three decimals. Evaluation then uses the given log ā₂
+    /// below the knee range of the first segment, as for the built-in curves.
+    pub fn with_log_a2(mut self, log_a2: f64) -> Result<Self, LongTermError> {
+        let head = format!("user curve '{}'", self.name);
+        let Some(second) = self.second.as_mut() else {
+            return Err(curve_error(format!("{head}: log a₂ = {log_a2} given for a one-slope curve")));
+        };
+        if !log_a2.is_finite() {
+            return Err(curve_error(format!("{head}: log a₂ = {log_a2} is not finite")));
+        }
+        let derived = continuous_log_a2(self.m1, self.log_a1, second.n_knee, second.m2);
+        let tol = knee_tolerance(self.m1, second.m2);
+        if (log_a2 - derived).abs() > tol {
+            return Err(curve_error(format!(
+                "{head}: log a₂ = {log_a2} leaves a step at the knee N = {:e}: continuity with m₁ = {}, \
+                 log a₁ = {} gives log a₂ = {derived:.4} (difference {:.4}, more than {tol:.5}, the rounding \
+                 of logs printed to three decimals)",
+                second.n_knee,
+                self.m1,
+                self.log_a1,
+                (log_a2 - derived).abs()
+            )));
+        }
+        second.log_a2 = log_a2;
+        Ok(self)
     }
 
     /// The knee range S_q (MPa, without thickness correction) where the first segment
@@ -379,6 +427,23 @@ mod tests {
         assert!((u.second.expect("knee").log_a2 - 15.6067).abs() < 1e-4);
     }
 
+    /// Every row of Tables 2-1 and 2-2 can be given as a user curve with both intercepts as
+    /// printed: the continuity check accepts them all, and the curve is the built-in one but
+    /// for its name and tabulated fatigue limit.
+    #[test]
+    fn every_table_row_passes_the_knee_check_as_a_user_curve() {
+        for env in [Environment::Air, Environment::SeawaterCp] {
+            let n_knee = env.knee_cycles().expect("two slopes");
+            for r in dnv_table(env) {
+                let u = SnCurve::user(r.name, r.m1, r.log_a1, Some((n_knee, DNV_M2)), r.k, DNV_T_REF_M)
+                    .and_then(|u| u.with_log_a2(r.log_a2))
+                    .unwrap_or_else(|e| panic!("{} {}: {e}", r.name, env.key()));
+                let d = SnCurve::dnv(r.name, env).expect("built in");
+                assert_eq!(SnCurve { name: d.name.clone(), fatigue_limit_mpa: d.fatigue_limit_mpa, ..u }, d);
+            }
+        }
+    }
+
     #[test]
     fn curve_errors() {
         assert_eq!(
@@ -404,6 +469,24 @@ mod tests {
         assert_eq!(
             SnCurve::user("u", 3.0, 12.0, None, -0.1, 0.025).unwrap_err().to_string(),
             "S-N curve: user curve 'u': thickness exponent k = -0.1 must be finite and ≥ 0"
+        );
+        let d = SnCurve::user("u", 3.0, 12.164, Some((1e7, 5.0)), 0.2, 0.025).expect("valid");
+        assert_eq!(
+            d.clone().with_log_a2(15.7).unwrap_err().to_string(),
+            "S-N curve: user curve 'u': log a₂ = 15.7 leaves a step at the knee N = 1e7: continuity with m₁ = 3, \
+             log a₁ = 12.164 gives log a₂ = 15.6067 (difference 0.0933, more than 0.00133, the rounding of \
+             logs printed to three decimals)"
+        );
+        assert_eq!(
+            d.with_log_a2(f64::INFINITY).unwrap_err().to_string(),
+            "S-N curve: user curve 'u': log a₂ = inf is not finite"
+        );
+        assert_eq!(
+            SnCurve::user("u", 3.0, 12.0, None, 0.0, 0.025)
+                .and_then(|u| u.with_log_a2(15.0))
+                .unwrap_err()
+                .to_string(),
+            "S-N curve: user curve 'u': log a₂ = 15 given for a one-slope curve"
         );
         assert_eq!(
             SnCurve::user("u", 3.0, 12.0, None, 0.1, 0.0).unwrap_err().to_string(),
