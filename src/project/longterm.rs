@@ -15,7 +15,7 @@
 //! operational_fraction = 0.7         # share of the life at sea in these conditions (default 1)
 //! return_periods_years = [20, 100]   # default [20, 100]
 //! [[long_term.fatigue]]
-//! output = "pedestal weld"           # a [[output]] of quantity = "shell_stress"
+//! output = "pedestal weld"           # a [[output]] of quantity = "shell_stress" or "beam_stress"
 //! sn_curve = "D"                     # DNV-RP-C203 curve
 //! environment = "air"                # air | seawater_cp | free_corrosion (default air)
 //! scf = 1.5                          # default 1

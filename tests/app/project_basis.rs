@@ -376,6 +376,12 @@ fn outputs_the_file_lacks_are_errors_naming_them() {
          outputs, none of that name)"
     );
     assert_eq!(
+        output_error("[[output]]\nname = \"chord\"\nelement = 1\nquantity = \"beam_stress\"\npoint = [0, 0]"),
+        "D/project.toml:38:1: [[output]] \"chord\": beam_stress is computed from a beam's section forces and its \
+         *BEAM SECTION (A, I) in a model deckspec solves; imported modes carry neither the section nor that \
+         stress: ask for quantity = \"section_force\""
+    );
+    assert_eq!(
         output_error("[[output]]\nname = \"deck\"\nnset = \"DECK\"\nquantity = \"reaction\""),
         "D/project.toml:38:1: [[output]] \"deck\": node set \"DECK\" needs the model: name it beside the basis \
          file, [model] model = \"….inp\""

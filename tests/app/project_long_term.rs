@@ -621,6 +621,15 @@ fn bad_sn_curves_are_errors_at_their_line() {
         "P:36:22: [[sn_curve]] \"u\": thickness_exponent = -0.1: the exponent k must be finite and ≥ 0"
     );
     assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12\nn_knee = 0.5\nm2 = 5\n"), three),
+        "P:36:10: [[sn_curve]] \"u\": n_knee = 0.5: the cycles at the knee must be finite and > 1"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12\nreference_thickness_mm = 0\n"), three),
+        "P:36:26: [[sn_curve]] \"u\": reference_thickness_mm = 0: the reference thickness (mm) must be finite \
+         and > 0"
+    );
+    assert_eq!(
         load_error(&curve("m = 3\nlog_a1 = 12\n"), three),
         "P:34:1: unknown key \"m\" in [[sn_curve]] (expected one of name, m1, log_a1, n_knee, m2, log_a2, \
          thickness_exponent, reference_thickness_mm)"
