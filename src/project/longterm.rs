@@ -209,7 +209,10 @@ pub(super) fn sn_curves(cx: &Ctx, raw: &[Spanned<RawSnCurve>]) -> Result<Vec<SnC
             (None, Some(m2)) => {
                 return Err(cx.err_at(
                     &m2.span(),
-                    format!("{head}: m2 without n_knee: give the cycles at the knee (DNV-RP-C203: 1e7 in air, 1e6 in seawater)"),
+                    format!(
+                        "{head}: m2 without n_knee: give the cycles at the knee (DNV-RP-C203: 1e7 in air, 1e6 in \
+                         seawater with cathodic protection)"
+                    ),
                 ));
             }
         };

@@ -621,6 +621,19 @@ fn bad_sn_curves_are_errors_at_their_line() {
         "P:36:22: [[sn_curve]] \"u\": thickness_exponent = -0.1: the exponent k must be finite and ≥ 0"
     );
     assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = 12\nm2 = 5\n"), three),
+        "P:36:6: [[sn_curve]] \"u\": m2 without n_knee: give the cycles at the knee (DNV-RP-C203: 1e7 in air, \
+         1e6 in seawater with cathodic protection)"
+    );
+    assert_eq!(
+        load_error(&curve("m1 = 3\nlog_a1 = inf\n"), three),
+        "P:35:10: [[sn_curve]] \"u\": log_a1 = inf is not finite"
+    );
+    assert_eq!(
+        load_error("[[sn_curve]]\nname = \" \"\nm1 = 3\nlog_a1 = 12\n", three),
+        "P:33:8: [[sn_curve]]: name is empty"
+    );
+    assert_eq!(
         load_error(&curve("m1 = 3\nlog_a1 = 12\nn_knee = 0.5\nm2 = 5\n"), three),
         "P:36:10: [[sn_curve]] \"u\": n_knee = 0.5: the cycles at the knee must be finite and > 1"
     );
@@ -712,6 +725,10 @@ fn bad_beam_stress_outputs_are_errors_with_their_place() {
         load_error(&out("element = 20\npoint = [0.01, 0.0]\ncomponent = \"my\"\n"), three),
         "P:32:1: [[output]] \"b\": beam_stress takes element or elset, point and end (not node, nset, dof or \
          component): it gives the nominal axial stress at the section point"
+    );
+    assert_eq!(
+        load_error(&out("point = [0.01, 0.0]\n"), three),
+        "P:32:1: [[output]] \"b\": beam_stress: give exactly one of element (id) and elset"
     );
     assert_eq!(
         load_error(&out("element = 20\npoint = [0.01, 0.0]\nend = 3\n"), three),

@@ -282,6 +282,18 @@ fn beam_stress_refusals() {
         "point [y, z] = [0, -0.15] m lies outside the I section of element 4 (|y| ≤ max(b1, b2)/2 = 0.1 m, −l ≤ \
          z ≤ h − l: -0.1 ≤ z ≤ 0.2 m); y is along n1, z along n2, from the node line, in metres"
     );
+    // A Nastran CBAR/PBAR: its section constants, not a *BEAM SECTION.
+    let bar = deckspec::input::parse_bdf_str(
+        "BEGIN BULK\nMAT1,1,2.1+11,,.3,7850.\nPBAR,1,1,.0314,7.85-5,7.85-5,1.57-4\nGRID,1,,0.,0.,0.\n\
+         GRID,2,,1.,0.,0.\nCBAR,1,1,1,2,0.,1.,0.\n",
+        "t.bdf",
+    )
+    .expect("bdf");
+    assert_eq!(
+        beam_stress_section(&bar, 0, [0.0, 0.0]).unwrap_err(),
+        "element 1 has a Nastran bar or beam property: beam_stress reads the A and I of a *BEAM SECTION or \
+         *BEAM GENERAL SECTION only; ask for its section forces (quantity = \"section_force\")"
+    );
     // through the modal outputs: the same sentence, with the element's place
     let (model, a) = solve(text, 6);
     let e = beam_stresses(&model, &a, 1, [0.0, 0.0]).unwrap_err().to_string();
