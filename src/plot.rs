@@ -13,6 +13,7 @@
 //! [`AnnotationKind::Clipped`] saying how many points were not drawn and why.
 
 pub mod build;
+pub mod longterm;
 pub mod sweep;
 
 pub use sweep::SweepGrid;
@@ -234,7 +235,7 @@ pub struct Panel {
     pub colour_bar: Option<ColourBar>,
 }
 
-/// The seven figure kinds of issue 8.
+/// The seven figure kinds of issue 8 and the three long-term figures of issue #23.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FigureKind {
@@ -252,6 +253,12 @@ pub enum FigureKind {
     SweepMap,
     /// Undeformed and deformed wireframe of one mode.
     ModeShape,
+    /// Long-term exceedance probability per peak of one output, return levels marked.
+    Exceedance,
+    /// Fatigue damage per scatter cell (heat map) and per heading (bars).
+    FatigueDamage,
+    /// Fatigue utilisation DFF × damage of the outputs, ranked.
+    FatigueRanking,
 }
 
 impl FigureKind {
@@ -265,6 +272,9 @@ impl FigureKind {
             FigureKind::Extremes => "extremes",
             FigureKind::SweepMap => "sweep",
             FigureKind::ModeShape => "mode-shape",
+            FigureKind::Exceedance => "exceedance",
+            FigureKind::FatigueDamage => "damage",
+            FigureKind::FatigueRanking => "fatigue-ranking",
         }
     }
 }

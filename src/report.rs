@@ -12,6 +12,7 @@
 
 mod context;
 mod extremes;
+pub mod longterm;
 mod modal;
 mod overlap;
 mod psd;
@@ -19,6 +20,7 @@ mod sweep;
 
 pub use context::FigureContext;
 pub use extremes::{MC_SAMPLES_PER_PERIOD, extremes, monte_carlo};
+pub use longterm::long_term_figures;
 pub use modal::{MODE_SHAPE_AMPLITUDE, View, modal_mass, mode_shape};
 pub use overlap::{OverlapCurves, overlap, overlap_curves};
 pub use psd::{NEGLIGIBLE, deck_psd, outputs_by_unit, response_psd};

@@ -1,5 +1,8 @@
 //! `deckspec export <project>`: runs the project and writes every report figure (PNG, SVG, or
-//! the plot descriptions as JSON) to `<project>/figures/` or `--out`, printing each path.
+//! the plot descriptions as JSON) to `<project>/figures/` or `--out`, printing each path:
+//! the case figures, the sweep maps with `--sweep`, and the figures of each `[[long_term]]`
+//! set (`longterm-<set>-exceedance-<output>`, `longterm-<set>-damage`,
+//! `longterm-<set>-fatigue-ranking`).
 //! Exit codes: 0 ok, 1 analysis or drawing error, 2 usage/input error.
 
 use std::path::{Path, PathBuf};
@@ -67,8 +70,6 @@ pub fn run(args: &ExportArgs) -> ExitCode {
         // The figures without `--sweep` do not need them: do not spend the run's time on them.
         project.sweeps.clear();
     }
-    // No figure shows the long-term sets yet (issue #23's Long-term figures are not built).
-    project.long_terms.clear();
     let mut pipeline = Pipeline::new();
     pipeline.progress = Some(Box::new(|m| eprintln!("· {}", printable_lines(m))));
     let run = match pipeline.run(&project, args.case.as_deref()) {
@@ -95,6 +96,9 @@ pub fn run(args: &ExportArgs) -> ExitCode {
         }
         list.extend(maps);
     }
+    // The `[[long_term]]` sets (those over `--case` only, with it): the exceedance of every
+    // output, the damage map and the fatigue ranking (`report::longterm`).
+    list.extend(report::long_term_figures(&cx));
     let mut failed = false;
     for (stem, fig) in list {
         match fig {

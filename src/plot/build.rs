@@ -27,6 +27,20 @@ pub fn sig3(v: f64) -> String {
     }
 }
 
+/// A short number for labels: whole numbers without decimals (`20`, `100`, `180`), others
+/// with 3 significant digits and no trailing zeros (`0.5`, `2.25`).
+pub fn short(v: f64) -> String {
+    if v.is_finite() && v == v.round() && v.abs() < 1e15 {
+        return format!("{v:.0}");
+    }
+    let s = sig3(v);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 /// An axis over [min, max].
 pub fn axis(quantity: &str, unit: &str, scale: Scale, min: f64, max: f64) -> Axis {
     Axis { quantity: quantity.to_string(), unit: unit.to_string(), scale, min, max }
@@ -143,6 +157,10 @@ mod tests {
         assert_eq!(sig3(123.45), "123");
         assert_eq!(sig3(1.5), "1.50");
         assert_eq!(sig3(2.5e-7), "2.50e-7");
+        assert_eq!(
+            (short(100.0), short(180.0), short(0.5), short(2.25)),
+            ("100".into(), "180".into(), "0.5".into(), "2.25".into())
+        );
     }
 
     #[test]

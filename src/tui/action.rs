@@ -23,6 +23,8 @@ pub enum Action {
     ScreenResponse,
     /// Sweep screen (heat map)
     ScreenSweep,
+    /// Long-term screen (fatigue)
+    ScreenLongTerm,
     /// Log screen
     ScreenLog,
     /// Next screen
@@ -89,13 +91,13 @@ pub enum Action {
     ToggleMarker,
     /// Sweep: overlap / E[max] map
     SweepMetric,
-    /// Sweep: next sweep
+    /// Next sweep / long-term set
     NextSweep,
 }
 
 impl Action {
     /// Every action, in help order.
-    pub const ALL: [Action; 42] = [
+    pub const ALL: [Action; 43] = [
         Action::Help,
         Action::Quit,
         Action::ScreenProjects,
@@ -104,6 +106,7 @@ impl Action {
         Action::ScreenSpectra,
         Action::ScreenResponse,
         Action::ScreenSweep,
+        Action::ScreenLongTerm,
         Action::ScreenLog,
         Action::NextScreen,
         Action::PrevScreen,
@@ -151,6 +154,7 @@ impl Action {
             Action::ScreenSpectra => "Spectra screen (overlap)",
             Action::ScreenResponse => "Response screen (PSD, max)",
             Action::ScreenSweep => "Sweep screen (heat map)",
+            Action::ScreenLongTerm => "Long-term screen (fatigue)",
             Action::ScreenLog => "Log screen",
             Action::NextScreen => "Next screen",
             Action::PrevScreen => "Previous screen",
@@ -184,7 +188,7 @@ impl Action {
             Action::ExportAll => "Export all figures to PNG",
             Action::ToggleMarker => "Braille / dot markers",
             Action::SweepMetric => "Sweep: overlap / E[max] map",
-            Action::NextSweep => "Sweep: next sweep",
+            Action::NextSweep => "Next sweep / long-term set",
         }
     }
 }

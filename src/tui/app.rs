@@ -48,6 +48,12 @@ pub struct App {
     pub sweep_layer: usize,
     /// The selected cell (row, column); `None`: the design cell.
     pub sweep_cell: Option<[usize; 2]>,
+    /// The long-term set shown (index into the snapshot's sets).
+    pub long_term: usize,
+    /// Row of the Long-term screen's outputs table (display order).
+    pub long_term_row: usize,
+    /// The heading of the damage map: 0 summed over the headings, 1 + h heading h.
+    pub long_term_heading: usize,
     pub log: Vec<LogEntry>,
     /// Log lines scrolled up from the bottom.
     pub log_scroll: usize,
@@ -99,6 +105,9 @@ impl App {
             sweep: 0,
             sweep_layer: 0,
             sweep_cell: None,
+            long_term: 0,
+            long_term_row: 0,
+            long_term_heading: 0,
             log: Vec::new(),
             log_scroll: 0,
             status: String::new(),
@@ -131,6 +140,16 @@ impl App {
     /// The sweep shown on the Sweep screen.
     pub fn sweep_view(&self) -> Option<&super::snapshot::SweepView> {
         self.snapshot().and_then(|s| s.sweeps.get(self.sweep))
+    }
+
+    /// The long-term set shown on the Long-term screen.
+    pub fn long_term_view(&self) -> Option<&super::snapshot::LongTermView> {
+        self.snapshot().and_then(|s| s.long_terms.get(self.long_term))
+    }
+
+    /// The heading of the Long-term damage map (`None`: summed over the headings).
+    pub fn long_term_heading(&self) -> Option<usize> {
+        self.long_term_heading.checked_sub(1)
     }
 
     /// The selected cell of the sweep shown (row, column): the design cell until moved.
@@ -247,6 +266,13 @@ impl App {
         });
         self.sweep = self.sweep.min(sweeps.saturating_sub(1));
         self.sweep_layer = self.sweep_layer.min(layers.saturating_sub(1));
+        let (sets, rows, headings) = self.snapshot().map_or((0, 0, 0), |s| {
+            let v = s.long_terms.get(self.long_term.min(s.long_terms.len().saturating_sub(1)));
+            (s.long_terms.len(), v.map_or(0, |v| v.order.len()), v.map_or(0, |v| v.headings_deg.len()))
+        });
+        self.long_term = self.long_term.min(sets.saturating_sub(1));
+        self.long_term_row = self.long_term_row.min(rows.saturating_sub(1));
+        self.long_term_heading = self.long_term_heading.min(headings);
         self.resort();
     }
 
@@ -349,6 +375,7 @@ fn project_event(app: &mut App, index: usize, event: ProjectEvent) {
                 .chain(snapshot.notices.iter())
                 .chain(snapshot.cases.iter().flat_map(|c| c.warnings.iter()))
                 .chain(snapshot.sweeps.iter().flat_map(|s| s.warnings.iter()))
+                .chain(snapshot.long_terms.iter().flat_map(|s| s.warnings.iter()))
                 .cloned()
                 .collect();
             p.snapshot = Some(snapshot);
@@ -427,6 +454,8 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
     let n_cases = app.snapshot().map_or(0, |s| s.cases.len());
     let n_outputs = app.case_view().map_or(0, |c| c.outputs.len());
     let n_dirs = app.case_view().and_then(|c| c.curves.as_ref()).map_or(0, |c| c.directions.len());
+    let (n_lt_rows, n_lt_headings) =
+        app.long_term_view().map_or((0, 0), |v| (v.order.len(), v.headings_deg.len()));
     match a {
         Action::Quit => {
             app.quit = true;
@@ -439,6 +468,7 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
         Action::ScreenSpectra => app.screen = Screen::Spectra,
         Action::ScreenResponse => app.screen = Screen::Response,
         Action::ScreenSweep => app.screen = Screen::Sweep,
+        Action::ScreenLongTerm => app.screen = Screen::LongTerm,
         Action::ScreenLog => app.screen = Screen::Log,
         Action::NextScreen => app.screen = Screen::ALL[wrap(app.screen.index(), Screen::ALL.len(), true)],
         Action::PrevScreen => app.screen = Screen::ALL[wrap(app.screen.index(), Screen::ALL.len(), false)],
@@ -464,6 +494,7 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                 }
                 // Rows increase upwards on the map.
                 Screen::Sweep => app.move_sweep_cell(if down { -1 } else { 1 }, 0),
+                Screen::LongTerm => app.long_term_row = step(app.long_term_row, n_lt_rows),
             }
         }
         Action::Left | Action::Right => {
@@ -474,6 +505,10 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                 }
                 Screen::Spectra => app.direction = wrap(app.direction, n_dirs, fwd),
                 Screen::Sweep => app.move_sweep_cell(0, if fwd { 1 } else { -1 }),
+                // Summed over the headings, then each heading.
+                Screen::LongTerm => {
+                    app.long_term_heading = wrap(app.long_term_heading, n_lt_headings + 1, fwd);
+                }
                 Screen::Projects | Screen::Log => {}
                 Screen::Modes | Screen::Response => {
                     app.case = wrap(app.case, n_cases, fwd);
@@ -502,6 +537,7 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                         app.sweep_cell = Some([i, j]);
                     }
                 }
+                Screen::LongTerm => app.long_term_row = if top { 0 } else { last(n_lt_rows) },
             }
         }
         Action::NextProject | Action::PrevProject => {
@@ -532,6 +568,13 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
             let n = app.sweep_view().map_or(0, |v| v.layers.len());
             app.sweep_layer = wrap(app.sweep_layer, n, true);
         }
+        Action::NextSweep if app.screen == Screen::LongTerm => {
+            let n = app.snapshot().map_or(0, |s| s.long_terms.len());
+            app.long_term = wrap(app.long_term, n, true);
+            app.long_term_row = 0;
+            app.long_term_heading = 0;
+            app.clamp_selection();
+        }
         Action::NextSweep => {
             let n = app.snapshot().map_or(0, |s| s.sweeps.len());
             app.sweep = wrap(app.sweep, n, true);
@@ -559,6 +602,11 @@ fn action(app: &mut App, a: Action) -> Vec<Effect> {
                 mode: app.mode(),
                 sweep: app.sweep,
                 sweep_layer: app.sweep_layer,
+                long_term: (
+                    app.long_term,
+                    app.long_term_view().and_then(|v| v.order.get(app.long_term_row).copied()).unwrap_or(0),
+                    app.long_term_heading(),
+                ),
                 all: a == Action::ExportAll,
             }];
         }

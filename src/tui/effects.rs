@@ -94,6 +94,8 @@ pub struct ChartChoice {
     pub mode: usize,
     pub sweep: usize,
     pub sweep_layer: usize,
+    /// The long-term set, its output and the heading (`None`: summed) of the Long-term screen.
+    pub long_term: (usize, usize, Option<usize>),
 }
 
 /// The heat map of layer `layer` of sweep `sweep` (as the Sweep screen shows it), with its
@@ -130,9 +132,13 @@ pub fn export(src: &ExportSource, choice: &ChartChoice, all: bool) -> Result<Vec
                 v.push(sweep_figure(&cx, src, i, layer));
             }
         }
+        v.extend(report::long_term_figures(&cx));
         v
     } else {
         let case_stem = src.run.cases.get(choice.case).map_or_else(|| "case".into(), |c| slug(&c.name));
+        if choice.screen == Screen::LongTerm {
+            return write_all(long_term_pair(&cx, src, choice.long_term), &out, &opts, false);
+        }
         let one = match choice.screen {
             Screen::Model => {
                 (format!("mode-shape-{}", choice.mode + 1), report::mode_shape(&cx, choice.mode, View::Iso))
@@ -146,19 +152,57 @@ pub fn export(src: &ExportSource, choice: &ChartChoice, all: bool) -> Result<Vec
                 format!("{case_stem}-response-psd-{}", choice.output + 1),
                 report::response_psd(&cx, choice.case, &[choice.output]),
             ),
-            Screen::Projects | Screen::Log => {
+            Screen::LongTerm | Screen::Projects | Screen::Log => {
                 (format!("{case_stem}-deck-psd"), report::deck_psd(&cx, choice.case))
             }
         };
         vec![one]
     };
+    write_all(list, &out, &opts, all)
+}
+
+/// The Long-term screen's figures: the exceedance of the output shown and, for a fatigue
+/// output, its damage map at the heading shown.
+fn long_term_pair(
+    cx: &FigureContext,
+    src: &ExportSource,
+    (set, output, heading): (usize, usize, Option<usize>),
+) -> Vec<(String, Result<crate::plot::Figure, PlotError>)> {
+    let Some(lt) = src.run.long_term.get(set) else {
+        let why = PlotError::NotApplicable("the project has no [[long_term]] set".into());
+        return vec![("longterm".into(), Err(why))];
+    };
+    let stem = format!("longterm-{}", slug(&lt.report.name));
+    let name = lt.report.outputs.get(output).map_or_else(|| "output".into(), |o| slug(&o.name));
+    let mut v =
+        vec![(format!("{stem}-exceedance-{name}"), report::longterm::exceedance_figure(cx, lt, output))];
+    let has_fatigue = lt.report.outputs.get(output).is_some_and(|o| o.fatigue.is_some());
+    if has_fatigue {
+        let at =
+            heading.and_then(|h| lt.headings_deg.get(h)).map_or_else(|| "all".into(), |d| format!("{d}"));
+        v.push((
+            format!("{stem}-damage-{name}-heading-{}", slug(&at)),
+            report::longterm::damage_figure(cx, lt, output, heading),
+        ));
+    }
+    v
+}
+
+/// Writes the figures of `list` as PNG files in `out`; a figure that does not apply is an
+/// error only when exporting one screen's chart (`all` false).
+fn write_all(
+    list: Vec<(String, Result<crate::plot::Figure, PlotError>)>,
+    out: &Path,
+    opts: &RenderOptions,
+    all: bool,
+) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
     let mut errors = Vec::new();
     for (stem, fig) in list {
         match fig {
             Ok(fig) => {
                 let path = out.join(format!("{stem}.png"));
-                match export::write(&fig, &opts, export::Format::Png, &path) {
+                match export::write(&fig, opts, export::Format::Png, &path) {
                     Ok(()) => written.push(path),
                     Err(e) => errors.push(format!("{stem}: {e}")),
                 }

@@ -181,7 +181,7 @@ fn run_effects(
                 };
                 let _ = tx.send(Msg::Status(msg));
             }
-            Effect::Export { dir, screen, case, output, mode, sweep, sweep_layer, all } => {
+            Effect::Export { dir, screen, case, output, mode, sweep, sweep_layer, long_term, all } => {
                 let source = app
                     .projects
                     .iter()
@@ -197,7 +197,8 @@ fn run_effects(
                 let (tx, log) = (tx.clone(), log.clone());
                 // Rendering PNGs takes a moment: off the UI thread.
                 std::thread::spawn(move || {
-                    let choice = effects::ChartChoice { screen, case, output, mode, sweep, sweep_layer };
+                    let choice =
+                        effects::ChartChoice { screen, case, output, mode, sweep, sweep_layer, long_term };
                     let status = match effects::export(&source, &choice, all) {
                         Ok(files) if files.len() == 1 => format!("wrote {}", files[0].display()),
                         Ok(files) => format!(

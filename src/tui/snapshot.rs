@@ -16,7 +16,9 @@ use crate::response::damping::Damping;
 use crate::response::frf::{h_abs2, h_abs2_integral};
 use crate::tui::widgets::log_bounds;
 
+pub mod longterm;
 pub mod sweep;
+pub use longterm::LongTermView;
 pub use sweep::SweepView;
 
 /// The wireframe of the model and its mode shapes.
@@ -215,6 +217,8 @@ pub struct ProjectSnapshot {
     pub damping_xi: f64,
     /// The `[[sweep]]` results as heat-map layers (Sweep screen).
     pub sweeps: Vec<SweepView>,
+    /// The `[[long_term]]` sets (Long-term screen).
+    pub long_terms: Vec<LongTermView>,
     /// The run and project behind the snapshot, for PNG export (off the draw path).
     pub source: Option<Arc<ExportSource>>,
 }
@@ -596,6 +600,7 @@ impl ProjectSnapshot {
             damping,
             damping_xi,
             sweeps: result.sweeps.iter().map(|r| SweepView::new(r)).collect(),
+            long_terms: result.long_term.iter().map(|r| LongTermView::new(r)).collect(),
             source: None,
         }
     }

@@ -62,6 +62,7 @@ fn draw_screens(frame: &mut Frame, app: &App) {
         Screen::Spectra => screens::spectra::draw(frame, body, app),
         Screen::Response => screens::response::draw(frame, body, app),
         Screen::Sweep => screens::sweep::draw(frame, body, app),
+        Screen::LongTerm => screens::longterm::draw(frame, body, app),
         Screen::Log => screens::log::draw(frame, body, app),
     }
     draw_edit_bar(frame, edit, app);
@@ -94,7 +95,7 @@ fn draw_tabs(frame: &mut Frame, area: Rect, app: &App) {
         .highlight_style(app.theme.selected())
         .divider("│")
         .padding("", "");
-    let [left, right] = Layout::horizontal([Constraint::Min(0), Constraint::Length(8)]).areas(area);
+    let [left, right] = Layout::horizontal([Constraint::Min(0), Constraint::Length(7)]).areas(area);
     frame.render_widget(tabs, left);
     frame.render_widget(Paragraph::new(Span::styled("? help", app.theme.dim())).right_aligned(), right);
 }

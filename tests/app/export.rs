@@ -486,3 +486,93 @@ fn export_binary_needs_no_system_fonts() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("WIDTHxHEIGHT"));
 }
+
+/// `deckspec export` on a project with a `[[long_term]]` set: the exceedance of every output,
+/// the damage map and the fatigue ranking are written as PNGs of the asked size and listed on
+/// stdout; the figures carry the set's own numbers (return levels marked at their values, the
+/// damage cells summed over the headings).
+#[test]
+fn export_writes_the_long_term_figures() {
+    let (_tmp, dir) = crate::common::long_term_strip();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_deckspec"))
+        .args(["export"])
+        .arg(&dir)
+        .args(["--size", "640x400", "--dpi", "60"])
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "export failed: {stderr}");
+    let listed: Vec<PathBuf> = String::from_utf8_lossy(&out.stdout).lines().map(PathBuf::from).collect();
+    let figures = dir.join("figures");
+    let mut want: Vec<String> = ["sxx", "syy", "txy"]
+        .iter()
+        .flat_map(|c| ["top", "mid", "bottom"].map(|s| format!("root-{s}-{c}")))
+        .chain(["tip-uz".to_string()])
+        .map(|o| format!("longterm-two-headings-exceedance-{o}.png"))
+        .collect();
+    want.extend([
+        "longterm-two-headings-damage.png".into(),
+        "longterm-two-headings-fatigue-ranking.png".into(),
+    ]);
+    for f in &want {
+        let path = figures.join(f);
+        assert!(listed.contains(&path), "{f} not listed:\n{listed:?}");
+        let img = decode(&std::fs::read(&path).unwrap_or_else(|e| panic!("{f}: {e}")));
+        assert_eq!((img.width(), img.height()), (640, 400), "{f}");
+        assert!(img.pixels().any(|p| !is_white(*p)), "{f} is blank");
+    }
+    assert_eq!(listed.iter().filter(|p| p.to_string_lossy().contains("longterm-")).count(), want.len());
+
+    // The figures' data: the run's own numbers.
+    let project = deckspec::project::load(&dir).expect("loads");
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let run = p.run(&project, None).expect("runs");
+    let cx = FigureContext { run: &run, coverage: CoveragePolicy::Zero, date: DATE.into() };
+    let figs = figures::long_term_figures(&cx);
+    let lt = &run.long_term[0];
+    let tip = lt.report.outputs.iter().position(|o| o.name == "tip uz").expect("tip");
+    let (_, fig) =
+        figs.iter().find(|(n, _)| n == "longterm-two-headings-exceedance-tip-uz").expect("tip curve");
+    let fig = fig.as_ref().expect("tip curve builds");
+    assert_eq!(fig.kind, FigureKind::Exceedance);
+    let panel = &fig.panels[0];
+    assert_eq!((panel.x.label(), panel.y.scale), ("peak of tip uz (m)".to_string(), Scale::Log10));
+    let marked: Vec<f64> = panel
+        .series
+        .iter()
+        .filter_map(|s| match &s.kind {
+            SeriesKind::VLines { x, .. } => Some(x[0]),
+            _ => None,
+        })
+        .collect();
+    let values: Vec<f64> = lt.report.outputs[tip].return_values.iter().map(|r| r.value).collect();
+    assert_eq!(marked, values, "one vertical marker per return level, at its value");
+    assert!(panel.series.iter().any(|s| s.label.starts_with("100-year return level")));
+    // The horizontal marker sits at the curve's probability at the level: the curve is
+    // log-linear between its points (41 of them), so P·N = 1 holds to the interpolation's
+    // error; checked here only that it lies between the neighbouring points' probabilities.
+    let curve = figures::longterm::exceedance_curve(lt, tip).expect("curve");
+    for l in &curve.levels {
+        let p = l.probability.expect("the level is on the curve");
+        let k =
+            curve.points.windows(2).position(|w| w[0][0] <= l.value && l.value <= w[1][0]).expect("bracket");
+        assert!(curve.points[k + 1][1] <= p && p <= curve.points[k][1], "{} y: {p}", l.return_period_years);
+    }
+    let (_, dmg) = figs.iter().find(|(n, _)| n == "longterm-two-headings-damage").expect("damage map");
+    let dmg = dmg.as_ref().expect("damage builds");
+    assert_eq!(dmg.kind, FigureKind::FatigueDamage);
+    let top = lt.report.outputs.iter().find(|o| o.name == lt.fatigue_ranking[0].output).expect("top");
+    let per_cell = &top.fatigue.as_ref().expect("fatigue").per_cell;
+    let SeriesKind::Cells { cells } = &dmg.panels[0].series[0].kind else { panic!("no cells") };
+    assert_eq!(cells.len(), 9);
+    for (i, &hs) in lt.hs_m.iter().enumerate() {
+        for (j, &tp) in lt.tp_s.iter().enumerate() {
+            let c = cells.iter().find(|c| c.x0 < tp && tp < c.x1 && c.y0 < hs && hs < c.y1).expect("cell");
+            assert_eq!(c.z, per_cell[0][3 * i + j] + per_cell[1][3 * i + j], "Hs {hs}, Tp {tp}");
+        }
+    }
+    let SeriesKind::Bars { bars, .. } = &dmg.panels[1].series[0].kind else { panic!("no heading bars") };
+    let sums: Vec<f64> = per_cell.iter().map(|r| r.iter().sum()).collect();
+    assert_eq!(bars.iter().map(|b| b.y1).collect::<Vec<_>>(), sums);
+}

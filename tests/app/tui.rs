@@ -137,6 +137,7 @@ fn snap_screens(mode: ColorMode, suffix: &str) {
         (Screen::Spectra, "spectra"),
         (Screen::Response, "response"),
         (Screen::Sweep, "sweep"),
+        (Screen::LongTerm, "longterm_empty"),
         (Screen::Log, "log"),
     ] {
         let mut app = app_with_result(mode);
@@ -649,6 +650,7 @@ fn e_on_the_sweep_screen_writes_the_heat_map_png() {
         mode: 0,
         sweep: 1,
         sweep_layer: 1,
+        long_term: (0, 0, None),
     };
     let files = deckspec::tui::effects::export(&src, &choice, false).expect("exported");
     assert_eq!(files, vec![tmp.path().join("figures/sweep-tp-x-heading-e-max-lamp-displacement.png")]);
@@ -766,4 +768,133 @@ fn control_characters_in_user_strings_never_reach_the_terminal() {
     raw[(1, 0)].set_symbol("\u{1b}");
     view::scrub(&mut raw);
     assert_eq!((raw[(0, 0)].symbol(), raw[(1, 0)].symbol()), ("a", "\u{fffd}"));
+}
+
+/// The strip project's snapshot ([`crate::common::long_term_strip`]: one `[[long_term]]` set
+/// of 18 cells at two headings with fatigue of the root's stresses), from one real run.
+fn strip_fixture() -> Arc<ProjectSnapshot> {
+    static SNAP: OnceLock<Arc<ProjectSnapshot>> = OnceLock::new();
+    Arc::clone(SNAP.get_or_init(|| {
+        let (_tmp, dir) = crate::common::long_term_strip();
+        let project = load(&dir).expect("strip loads");
+        let mut p = Pipeline::new();
+        p.disk_cache = false;
+        let result = p.run(&project, None).expect("strip runs");
+        let mut snap = ProjectSnapshot::from_run(&project, result);
+        snap.project = "strip".into();
+        snap.model.file = "strip/plate.inp".into();
+        snap.timings = Default::default();
+        Arc::new(snap)
+    }))
+}
+
+#[test]
+fn long_term_screen_at_both_sizes_with_keys_and_last_good_result() {
+    let snap = strip_fixture();
+    let v = &snap.long_terms[0];
+    let src = snap.source.clone().expect("the run is kept");
+    let lt = &src.run.long_term[0];
+    // Rows: the fatigue ranking first (nine root stresses), then the tip displacement.
+    assert_eq!(v.order.len(), lt.report.outputs.len());
+    assert_eq!(v.order.len(), 10);
+    for (row, u) in lt.fatigue_ranking.iter().enumerate() {
+        assert_eq!(v.output_at(row).expect("row").name, u.output, "row {row}");
+    }
+    assert_eq!(v.output_at(9).expect("last row").name, "tip uz");
+    assert!(v.output_at(9).expect("tip").damage.is_none());
+    // The damage map of the top output: layer 0 the sum over the headings, layer 1 + h the
+    // set's own per-cell row of heading h (Hs-major), the same numbers moved only.
+    let top = v.output_at(0).expect("top");
+    let f = lt
+        .report
+        .outputs
+        .iter()
+        .find(|o| o.name == top.name)
+        .and_then(|o| o.fatigue.as_ref())
+        .expect("fatigue");
+    let d = top.damage.as_ref().expect("damage map");
+    for h in 0..2 {
+        for i in 0..3 {
+            for j in 0..3 {
+                assert_eq!(d.layer(Some(h)).values[i][j], Some(f.per_cell[h][3 * i + j]), "h {h} ({i}, {j})");
+                let sum = f.per_cell[0][3 * i + j] + f.per_cell[1][3 * i + j];
+                assert_eq!(d.layer(None).values[i][j], Some(sum));
+            }
+        }
+    }
+    let mut app = app_with(ColorMode::Sixteen, Arc::clone(&snap));
+    keys(&mut app, "7");
+    assert_eq!(app.screen, Screen::LongTerm);
+    for (w, h) in [(80, 24), (160, 48)] {
+        let t = text(&render(&app, w, h));
+        assert!(t.contains("long-term \"two headings\""), "{t}");
+        insta::assert_snapshot!(format!("longterm_{w}x{h}"), t);
+    }
+    // l: the first heading; h h: back past "all" to the last heading; j: the next output.
+    keys(&mut app, "l");
+    assert_eq!(app.long_term_heading(), Some(0));
+    keys(&mut app, "hh");
+    assert_eq!(app.long_term_heading(), Some(1));
+    keys(&mut app, "Gj");
+    assert_eq!(app.long_term_row, 9, "G: the last row; j stays there");
+    for (w, h) in [(80, 24), (160, 48)] {
+        insta::assert_snapshot!(format!("longterm_tip_heading_{w}x{h}"), text(&render(&app, w, h)));
+    }
+    // g: the top row; h: from the last heading to the first.
+    keys(&mut app, "gh");
+    let fx = keys(&mut app, "e");
+    let [Effect::Export { screen, long_term, .. }] = fx.as_slice() else { panic!("{fx:?}") };
+    assert_eq!((*screen, *long_term), (Screen::LongTerm, (0, v.order[0], Some(0))));
+    // S with one set stays on it.
+    keys(&mut app, "S");
+    assert_eq!(app.long_term, 0);
+    // A broken file: the last good result stays on the screen, the error in the status line.
+    keys(&mut app, "g");
+    update(
+        &mut app,
+        Msg::Project {
+            index: 0,
+            event: ProjectEvent::Failed {
+                message: "strip/project.toml:3:1: bad".into(),
+                time: "12:01:00".into(),
+            },
+        },
+    );
+    let t = text(&render(&app, 160, 48));
+    assert!(
+        t.contains("long-term \"two headings\"") && t.contains("error: strip/project.toml:3:1: bad"),
+        "{t}"
+    );
+}
+
+#[test]
+fn e_on_the_long_term_screen_writes_the_curve_and_the_damage_map() {
+    let src = strip_fixture().source.clone().expect("the run is kept");
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mut src = (*src).clone();
+    src.project.dir = tmp.path().to_path_buf();
+    let lt = &src.run.long_term[0];
+    let top = lt.report.outputs.iter().position(|o| o.name == lt.fatigue_ranking[0].output).expect("top");
+    let stem = deckspec::plot::build::slug(&lt.report.outputs[top].name);
+    let choice = deckspec::tui::effects::ChartChoice {
+        screen: Screen::LongTerm,
+        case: 0,
+        output: 0,
+        mode: 0,
+        sweep: 0,
+        sweep_layer: 0,
+        long_term: (0, top, Some(1)),
+    };
+    let files = deckspec::tui::effects::export(&src, &choice, false).expect("exported");
+    let dir = tmp.path().join("figures");
+    assert_eq!(
+        files,
+        vec![
+            dir.join(format!("longterm-two-headings-exceedance-{stem}.png")),
+            dir.join(format!("longterm-two-headings-damage-{stem}-heading-180.png")),
+        ]
+    );
+    for f in &files {
+        assert!(std::fs::read(f).expect("read the PNG").starts_with(b"\x89PNG"), "{}", f.display());
+    }
 }

@@ -19,18 +19,20 @@ pub enum Screen {
     Spectra,
     Response,
     Sweep,
+    LongTerm,
     Log,
 }
 
 impl Screen {
     /// Tab order.
-    pub const ALL: [Screen; 7] = [
+    pub const ALL: [Screen; 8] = [
         Screen::Projects,
         Screen::Model,
         Screen::Modes,
         Screen::Spectra,
         Screen::Response,
         Screen::Sweep,
+        Screen::LongTerm,
         Screen::Log,
     ];
 
@@ -43,6 +45,7 @@ impl Screen {
             Screen::Spectra => "Spectra",
             Screen::Response => "Response",
             Screen::Sweep => "Sweep",
+            Screen::LongTerm => "Long-term",
             Screen::Log => "Log",
         }
     }
@@ -207,6 +210,9 @@ pub enum Effect {
         /// The sweep and its layer (Sweep screen).
         sweep: usize,
         sweep_layer: usize,
+        /// The long-term set, output (index into the set's outputs) and heading (`None`:
+        /// summed) shown (Long-term screen).
+        long_term: (usize, usize, Option<usize>),
         all: bool,
     },
 }

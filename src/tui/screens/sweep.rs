@@ -16,7 +16,7 @@ use crate::project::text::printable;
 use crate::tui::action::Action;
 use crate::tui::app::App;
 use crate::tui::snapshot::SweepView;
-use crate::tui::snapshot::sweep::{SWEEP_LEVELS, SweepLayer};
+use crate::tui::snapshot::sweep::{AxisView, SWEEP_LEVELS, SweepLayer};
 use crate::tui::widgets::{block, current_snapshot, empty_state, num};
 
 /// Shade characters, lowest level first.
@@ -79,9 +79,25 @@ fn window(at: usize, visible: usize, n: usize) -> usize {
 }
 
 fn heat_map(buf: &mut Buffer, area: Rect, app: &App, v: &SweepView, layer: &SweepLayer, cell: [usize; 2]) {
+    grid_map(buf, area, app, (&v.rows, &v.columns), v.design.index, layer, Some(cell));
+}
+
+/// A heat map of `layer` over `rows` (increasing upwards) × `columns`, the `design` cell
+/// marked, the `selected` cell highlighted (and kept in view; without one the largest value
+/// is kept in view).
+pub(crate) fn grid_map(
+    buf: &mut Buffer,
+    area: Rect,
+    app: &App,
+    (rows, columns): (&AxisView, &AxisView),
+    design: Option<[usize; 2]>,
+    layer: &SweepLayer,
+    selected: Option<[usize; 2]>,
+) {
     let t = app.theme;
-    let (n, m) = (v.rows.values.len(), v.columns.values.len());
-    let label_w = v.rows.ticks.iter().map(|s| s.chars().count()).max().unwrap_or(1) as u16 + 1;
+    let (n, m) = (rows.values.len(), columns.values.len());
+    let cell = selected.or(layer.max_at).unwrap_or([0, 0]);
+    let label_w = rows.ticks.iter().map(|s| s.chars().count()).max().unwrap_or(1) as u16 + 1;
     if area.width <= label_w + 1 || area.height < 4 || n == 0 || m == 0 {
         return;
     }
@@ -93,19 +109,18 @@ fn heat_map(buf: &mut Buffer, area: Rect, app: &App, v: &SweepView, layer: &Swee
     // The map centred in the space left by the axis labels.
     let (used_w, used_h) = (vc as u16 * cw, vr as u16 * ch);
     let (x0, y0) = (area.x + label_w + (gw - used_w) / 2, area.y + 1 + (gh - used_h) / 2);
-    let design = v.design.index;
 
     // Vertical axis title, and the values at each row's middle line.
     let scroll = |first: usize, shown: usize, total: usize| {
         if shown < total { format!(" ({}–{} of {total})", first + 1, first + shown) } else { String::new() }
     };
-    let title = format!("{} [{}] ↑{}", v.rows.label, v.rows.unit, scroll(fr, vr, n));
+    let title = format!("{} [{}] ↑{}", rows.label, rows.unit, scroll(fr, vr, n));
     put(buf, area.x, y0 - 1, &title, area.width, t.header());
     for r in 0..vr {
         let i = fr + r;
         let y = y0 + (vr - 1 - r) as u16 * ch;
         let style = if design.is_some_and(|d| d[0] == i) { t.design() } else { t.text() };
-        let tick = &v.rows.ticks[i];
+        let tick = &rows.ticks[i];
         let x = area.x + (label_w - 1).saturating_sub(tick.chars().count() as u16);
         put(buf, x, y + ch / 2, tick, label_w - 1, style);
         for c in 0..vc {
@@ -113,7 +128,7 @@ fn heat_map(buf: &mut Buffer, area: Rect, app: &App, v: &SweepView, layer: &Swee
             let level = layer.level[i][j];
             let glyph = level.map_or(MISSING, |l| GLYPHS[usize::from(l).min(SWEEP_LEVELS - 1)]);
             let mut style = level.map_or(t.dim(), |l| t.heat(l, SWEEP_LEVELS));
-            if [i, j] == cell {
+            if Some([i, j]) == selected {
                 style = style.patch(t.selected());
             }
             let x = x0 + c as u16 * cw;
@@ -128,7 +143,7 @@ fn heat_map(buf: &mut Buffer, area: Rect, app: &App, v: &SweepView, layer: &Swee
                 put(buf, x + (cw - len) / 2, y + ch / 2, text, len, style);
             }
             if design == Some([i, j]) {
-                let ds = if [i, j] == cell { t.selected().patch(t.design()) } else { t.design() };
+                let ds = if Some([i, j]) == selected { t.selected().patch(t.design()) } else { t.design() };
                 put(buf, x, y + ch / 2, DESIGN, 1, ds);
                 if cw >= 3 {
                     put(buf, x + cw - 1, y + ch / 2, DESIGN, 1, ds);
@@ -141,7 +156,7 @@ fn heat_map(buf: &mut Buffer, area: Rect, app: &App, v: &SweepView, layer: &Swee
     let mut free_from = x0;
     for c in 0..vc {
         let j = fc + c;
-        let tick = &v.columns.ticks[j];
+        let tick = &columns.ticks[j];
         let len = tick.chars().count() as u16;
         let x = (x0 + c as u16 * cw + cw / 2).saturating_sub(len / 2).max(x0);
         if x < free_from || x + len > area.x + area.width {
@@ -151,7 +166,7 @@ fn heat_map(buf: &mut Buffer, area: Rect, app: &App, v: &SweepView, layer: &Swee
         put(buf, x, ty, tick, len, style);
         free_from = x + len + 1;
     }
-    let title = format!("{} [{}] →{}", v.columns.label, v.columns.unit, scroll(fc, vc, m));
+    let title = format!("{} [{}] →{}", columns.label, columns.unit, scroll(fc, vc, m));
     let len = title.chars().count() as u16;
     let x = (x0 + used_w / 2).saturating_sub(len / 2).max(area.x).min(area.x + area.width - 1);
     put(buf, x, ty + 1, &title, area.x + area.width - x, t.dim());

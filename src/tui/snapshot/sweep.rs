@@ -41,6 +41,22 @@ impl AxisView {
         }
     }
 
+    /// The axis `label` of a plot grid axis (`Hs`, `Tp`: the unit and quantity as given).
+    pub(crate) fn of_grid(label: &'static str, a: &GridAxis) -> Self {
+        let (unit, quantity) = match label {
+            "Hs" => ("m", "significant wave height Hs"),
+            "Tp" => ("s", "peak period Tp"),
+            _ => ("", "value"),
+        };
+        AxisView {
+            label,
+            unit,
+            quantity,
+            values: a.values.clone(),
+            ticks: a.values.iter().map(|&v| tick(v)).collect(),
+        }
+    }
+
     /// `Hs 3.0 m`, `heading 90°`.
     pub fn show(&self, v: f64) -> String {
         if self.unit == "°" {
@@ -80,7 +96,7 @@ pub struct SweepLayer {
 }
 
 impl SweepLayer {
-    fn new(name: String, unit: &str, values: &[Vec<Option<f64>>]) -> Self {
+    pub(crate) fn new(name: String, unit: &str, values: &[Vec<Option<f64>>]) -> Self {
         let mut range: Option<(f64, f64)> = None;
         let mut max_at = None;
         for (i, row) in values.iter().enumerate() {
