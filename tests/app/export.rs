@@ -559,6 +559,11 @@ fn export_writes_the_long_term_figures() {
             curve.points.windows(2).position(|w| w[0][0] <= l.value && l.value <= w[1][0]).expect("bracket");
         assert!(curve.points[k + 1][1] <= p && p <= curve.points[k][1], "{} y: {p}", l.return_period_years);
     }
+    let e = figures::longterm::damage_grid(lt, tip).expect_err("no fatigue on a displacement");
+    assert_eq!(
+        e.to_string(),
+        "not applicable: long-term set \"two headings\": tip uz has no fatigue request ([[long_term.fatigue]])"
+    );
     let (_, dmg) = figs.iter().find(|(n, _)| n == "longterm-two-headings-damage").expect("damage map");
     let dmg = dmg.as_ref().expect("damage builds");
     assert_eq!(dmg.kind, FigureKind::FatigueDamage);

@@ -898,3 +898,30 @@ fn e_on_the_long_term_screen_writes_the_curve_and_the_damage_map() {
         assert!(std::fs::read(f).expect("read the PNG").starts_with(b"\x89PNG"), "{}", f.display());
     }
 }
+
+/// A fatigue utilisation of 1 or more is drawn in the error colour; below 1 in the text colour.
+#[test]
+fn long_term_utilisation_of_one_or_more_is_flagged() {
+    let mut snap = (*strip_fixture()).clone();
+    let top = snap.long_terms[0].order[0];
+    let second = snap.long_terms[0].order[1];
+    for (i, u) in [(top, 1.0), (second, 0.999)] {
+        let f = snap.long_terms[0].outputs[i].fatigue.as_mut().expect("fatigue row");
+        f.utilisation = u;
+        f.fails = u >= 1.0;
+    }
+    let mut app = app_with(ColorMode::Sixteen, Arc::new(snap));
+    // Row 3 selected: neither row carries the selection's style.
+    keys(&mut app, "7jj");
+    let buf = render(&app, 160, 48);
+    let error = Theme::new(ColorMode::Sixteen).error().fg;
+    let at = |needle: &str| {
+        let t = text(&buf);
+        let y = t.lines().position(|l| l.contains(needle)).expect("row") as u16;
+        let line = t.lines().nth(y as usize).expect("line");
+        let x = line[..line.find(needle).expect("column")].chars().count() as u16;
+        buf[(x, y)].fg
+    };
+    assert_eq!(at("1.000 "), error.expect("an error colour"), "utilisation 1 fails");
+    assert_ne!(at("0.9990"), error.expect("an error colour"), "utilisation 0.999 passes");
+}
