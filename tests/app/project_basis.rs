@@ -183,7 +183,13 @@ fn take_noise_in(a: &mut serde_json::Value, b: &mut serde_json::Value, at: &str)
 /// Runs sample project `name` as it is, exports the run's modes (`--export-basis`'s library
 /// function, all nodes), runs the project again on that file and compares the two results.
 fn round_trip(name: &str, with_model: bool, sweeps: bool) {
-    let src = sample(name);
+    round_trip_of(&sample(name), name, with_model, sweeps);
+}
+
+/// [`round_trip`] of the project in folder `src` (`name` for messages; its model is
+/// `crane.inp`, the tutorial's `mast.inp`).
+fn round_trip_of(src: &Path, name: &str, with_model: bool, sweeps: bool) {
+    let src = src.to_path_buf();
     let native = run(&src, sweeps);
     assert_eq!(native.model.modes_source, ModesSource::Solved);
     let tmp = tempfile::tempdir().expect("temp dir");
@@ -238,7 +244,7 @@ fn round_trip(name: &str, with_model: bool, sweeps: bool) {
     // figure and unit in the case are held to 1e-12 of that largest value instead, and taken
     // out of the relative comparison.
     let zeros = take_noise(&mut a, &mut b);
-    for key in ["cases", "sweeps"] {
+    for key in ["cases", "sweeps", "long_term"] {
         worst(&a[key], &b[key], key, &mut out, &mut n);
     }
     for key in ["modes", "reference_point_m", "total_mass_kg"] {
@@ -263,6 +269,37 @@ fn round_trip_reproduces_the_tutorial_mast() {
 #[test]
 fn round_trip_reproduces_the_b577_crane() {
     round_trip("b577-crane", true, false);
+}
+
+/// The b570 crane (shells and beams; outputs on node sets, reactions, the base force and a
+/// shell's stresses): every number of its cases, both sweeps and its long-term set with the
+/// fatigue of the pedestal weld. The long-term set runs on a copy of the project whose scatter
+/// diagram is trimmed to its 2 × 2 most probable cells (Hs 1 and 3 m, Tp 7.72 and 10.29 s;
+/// four headings: 16 sea states instead of 144, seconds instead of minutes in the test
+/// profile): the stage is the same code on the same basis for every cell.
+#[test]
+fn round_trip_reproduces_the_b570_crane() {
+    let src = sample("b570-crane");
+    let tmp = tempfile::tempdir().expect("temp dir");
+    for f in ["crane.inp", "project.toml"] {
+        std::fs::copy(src.join(f), tmp.path().join(f)).expect("copy");
+    }
+    let scatter = std::fs::read_to_string(src.join("scatter-north-atlantic.csv")).expect("scatter");
+    let mut trimmed = String::new();
+    for line in scatter.lines() {
+        let cells: Vec<&str> = line.split(',').collect();
+        if line.starts_with('#') {
+            trimmed.push_str(line);
+        } else if cells[0] == "hs_m" || cells[0] == "1" || cells[0] == "3" {
+            trimmed.push_str(&[cells[0], cells[2], cells[3]].join(","));
+        } else {
+            continue;
+        }
+        trimmed.push('\n');
+    }
+    assert!(trimmed.contains("hs_m,7.72,10.29\n1,7753,14088\n3,3519,21973\n"), "{trimmed}");
+    std::fs::write(tmp.path().join("scatter-north-atlantic.csv"), trimmed).expect("write");
+    round_trip_of(tmp.path(), "b570-crane", true, true);
 }
 
 // ---------------------------------------------------------------- bad input

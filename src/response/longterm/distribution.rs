@@ -140,7 +140,11 @@ impl LongTermDistribution {
         // the tail is Gaussian-like, so the iterates decrease monotonically to the root;
         // a step that leaves the bracket, or a failure to shrink it, falls back to bisection.
         let scale = hi.abs().max(lo.abs()).max(f64::MIN_POSITIVE);
-        let tol = 1e-12 * scale;
+        // To a few ulps of the bracket: the exceedance curve's levels scale with this root,
+        // and far out its probabilities move by x²/σ² (≈ 50 at 1e-11) times its error — a
+        // tolerance of 1e-12 let the b570 curve's tail differ by 4e-11 between two runs on
+        // bases equal to an ulp (tests/app/project_basis.rs). Bisection needs ≤ 50 halvings.
+        let tol = 1e-15 * scale;
         let (mut a, mut b) = (lo, hi);
         let mut x = hi;
         for _ in 0..100 {
