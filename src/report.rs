@@ -19,7 +19,9 @@ mod sweep;
 
 pub use context::FigureContext;
 pub use extremes::{MC_SAMPLES_PER_PERIOD, extremes, monte_carlo};
-pub use modal::{MODE_SHAPE_AMPLITUDE, View, modal_mass, mode_shape};
+pub use modal::{
+    MODE_SHAPE_AMPLITUDE, ShapeGeometry, View, element_edges, imported_geometry, modal_mass, mode_shape,
+};
 pub use overlap::{OverlapCurves, overlap, overlap_curves};
 pub use psd::{NEGLIGIBLE, deck_psd, outputs_by_unit, response_psd};
 pub use sweep::{sweep_figures, sweep_grid};
@@ -41,7 +43,9 @@ pub fn all_figures(
     mc_records: usize,
 ) -> Vec<(String, Result<Figure, PlotError>)> {
     let mut out = vec![("modal-mass".to_string(), modal_mass(cx))];
-    for m in 0..cx.run.artefacts.analysis.modes.len().min(MODE_SHAPES_DRAWN) {
+    let a = &cx.run.artefacts;
+    let modes = a.imported.as_ref().map_or(a.analysis.modes.len(), |m| m.len());
+    for m in 0..modes.min(MODE_SHAPES_DRAWN) {
         out.push((format!("mode-shape-{}", m + 1), mode_shape(cx, m, View::Iso)));
     }
     let cases: Vec<usize> = match case {

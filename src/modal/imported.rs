@@ -77,6 +77,9 @@ pub struct NodeTable {
     /// Per mode, 6 values per node (ux uy uz rx ry rz, m and rad; rotations 0 where the file
     /// gives none), in table order.
     pub shapes: Vec<Vec<f64>>,
+    /// Pairs of table positions joined by an element edge the file gives (the element block
+    /// of a `.frd`); empty when the file gives no connectivity. For drawing only.
+    pub edges: Vec<(usize, usize)>,
     index: HashMap<u64, usize>,
 }
 
@@ -84,7 +87,7 @@ impl NodeTable {
     /// A table of `ids` (each node once), without shapes yet.
     pub fn new(ids: Vec<u64>, xyz: Vec<Option<[f64; 3]>>, rotations: Vec<bool>) -> Self {
         let index = ids.iter().enumerate().map(|(i, &id)| (id, i)).collect();
-        Self { ids, xyz, rotations, shapes: Vec::new(), index }
+        Self { ids, xyz, rotations, shapes: Vec::new(), edges: Vec::new(), index }
     }
 
     /// Position of node `id` in the table.

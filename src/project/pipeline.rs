@@ -1306,6 +1306,9 @@ pub struct Artefacts {
     pub excitations: Vec<Arc<ExcitationResult>>,
     /// Damping ratio of each mode of `basis`.
     pub xi: Vec<f64>,
+    /// Imported modes (`[model] basis`): the file's modes with its node table (the
+    /// workbench and the mode-shape figures draw them; `analysis` has no modes then).
+    pub imported: Option<Arc<crate::modal::ImportedModes>>,
 }
 
 /// Two artefact sets are equal when they give the same numbers: same basis, damping and
@@ -1823,6 +1826,7 @@ impl Pipeline {
                 analysis,
                 basis,
                 excitations: excitations.into_iter().map(|(_, e)| e).collect(),
+                imported: imported.as_ref().map(|f| Arc::clone(&f.modes)),
             },
         })
     }

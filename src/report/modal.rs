@@ -6,6 +6,10 @@ use crate::plot::{
     Annotation, AnnotationKind, Bar, Dash, Figure, FigureKind, Marker, Panel, PlotError, Scale, Series,
     SeriesKind, palette,
 };
+use std::collections::HashMap;
+
+use crate::modal::ImportedModes;
+use crate::model::{ElementType, Model};
 use crate::response::DIRECTIONS;
 
 /// Figure 4: effective-mass fraction Γ²/M of each mode and direction as grouped bars, and the
@@ -129,45 +133,225 @@ impl View {
     }
 }
 
+/// The geometry mode shapes are drawn on: node coordinates, the element edges between them,
+/// point nodes (point masses, grounded springs), supported nodes, and per mode each node's
+/// translations (m, of the mode as the run has it: φᵀMφ = 1).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ShapeGeometry {
+    pub nodes: Vec<[f64; 3]>,
+    /// Pairs of indices into `nodes`, deduplicated.
+    pub edges: Vec<(usize, usize)>,
+    pub points: Vec<usize>,
+    pub supports: Vec<usize>,
+    pub shapes: Vec<Vec<[f64; 3]>>,
+    /// What is drawn and what is not, in words (imported modes).
+    pub notes: Vec<String>,
+}
+
+/// The element edges (node pairs, lower index first) and point nodes (point masses, grounded
+/// springs) of `model`, in model node indices, each once. Lines and shells along their
+/// edges (quadratic ones through their middle nodes), solids along their edges.
+pub fn element_edges(model: &Model) -> (Vec<(usize, usize)>, Vec<usize>) {
+    let mut edges = Vec::new();
+    let mut points = Vec::new();
+    for e in &model.elements {
+        match e.kind {
+            ElementType::B31 | ElementType::B33 | ElementType::T3D2 | ElementType::Spring2 => {
+                if e.nodes.len() >= 2 {
+                    edges.push((e.nodes[0].min(e.nodes[1]), e.nodes[0].max(e.nodes[1])));
+                }
+            }
+            ElementType::S4 | ElementType::S4R | ElementType::S3 => {
+                for i in 0..e.nodes.len() {
+                    let (a, b) = (e.nodes[i], e.nodes[(i + 1) % e.nodes.len()]);
+                    edges.push((a.min(b), a.max(b)));
+                }
+            }
+            ElementType::Mass | ElementType::Spring1 => points.extend(e.nodes.first().copied()),
+            ElementType::C3D4
+            | ElementType::C3D6
+            | ElementType::C3D8
+            | ElementType::C3D8I
+            | ElementType::C3D8R
+            | ElementType::C3D10
+            | ElementType::C3D15
+            | ElementType::C3D20
+            | ElementType::C3D20R => {
+                for [i, j] in crate::element::solid::edges(e.kind) {
+                    if let (Some(&a), Some(&b)) = (e.nodes.get(i), e.nodes.get(j)) {
+                        edges.push((a.min(b), a.max(b)));
+                    }
+                }
+            }
+            // Issue #18 types: quadratic lines and shells drawn through their middle nodes.
+            ElementType::B32 | ElementType::B32R | ElementType::SpringA => {
+                for w in e.nodes.windows(2) {
+                    edges.push((w[0].min(w[1]), w[0].max(w[1])));
+                }
+            }
+            ElementType::S8R | ElementType::S8 | ElementType::S6 => {
+                let c = e.nodes.len() / 2; // corners first, then the midside nodes
+                for i in 0..c {
+                    for (a, b) in [(e.nodes[i], e.nodes[c + i]), (e.nodes[c + i], e.nodes[(i + 1) % c])] {
+                        edges.push((a.min(b), a.max(b)));
+                    }
+                }
+            }
+        }
+    }
+    edges.sort_unstable();
+    edges.dedup();
+    points.sort_unstable();
+    points.dedup();
+    (edges, points)
+}
+
+/// The geometry of imported modes: the nodes of the file's node table at the coordinates
+/// the file gives, else at the model's (`model`: the model named beside the file, matched by
+/// node id); edges of the model's elements between drawn nodes, else of the file's own
+/// connectivity (a `.frd` element block), else none (the nodes are drawn as points). Errors
+/// (in words, for the screen): no node table, no coordinates for any node.
+pub fn imported_geometry(modes: &ImportedModes, model: Option<&Model>) -> Result<ShapeGeometry, String> {
+    let format = &modes.provenance.format;
+    let Some(t) = modes.nodes.as_ref().filter(|t| !t.is_empty()) else {
+        return Err(format!("no mode shapes to draw: the file ({format}) has no node table"));
+    };
+    let in_model: HashMap<u64, usize> =
+        model.map(|m| m.nodes.iter().enumerate().map(|(i, n)| (n.id.0, i)).collect()).unwrap_or_default();
+    // table position -> index of the drawn node
+    let mut drawn: Vec<Option<usize>> = vec![None; t.len()];
+    let mut nodes = Vec::new();
+    let mut table_pos = Vec::new();
+    for p in 0..t.len() {
+        let xyz = t.xyz[p].or_else(|| model.zip(in_model.get(&t.ids[p])).map(|(m, &i)| m.nodes[i].xyz));
+        if let Some(xyz) = xyz {
+            drawn[p] = Some(nodes.len());
+            nodes.push(xyz);
+            table_pos.push(p);
+        }
+    }
+    if nodes.is_empty() {
+        return Err(match model {
+            None => format!(
+                "no geometry: the file ({format}) gives no node coordinates; name the model beside it, \
+                 [model] model = \"….inp\", to draw the mode shapes"
+            ),
+            Some(_) => format!("no geometry: none of the file's {} nodes is in the model", t.len()),
+        });
+    }
+    let mut g = ShapeGeometry::default();
+    if let Some(m) = model {
+        let at = |i: usize| t.position(m.nodes[i].id.0).and_then(|p| drawn[p]);
+        let (edges, points) = element_edges(m);
+        g.edges = edges.into_iter().filter_map(|(a, b)| Some((at(a)?, at(b)?))).collect();
+        g.points = points.into_iter().filter_map(at).collect();
+        g.supports = m.supports.iter().filter_map(|s| at(s.node)).collect();
+        g.supports.sort_unstable();
+        g.supports.dedup();
+    }
+    if g.edges.is_empty() {
+        g.edges = t.edges.iter().filter_map(|&(a, b)| Some((drawn[a]?, drawn[b]?))).collect();
+    }
+    for e in &mut g.edges {
+        *e = (e.0.min(e.1), e.0.max(e.1));
+    }
+    g.edges.sort_unstable();
+    g.edges.dedup();
+    if g.edges.is_empty() {
+        g.notes.push(match model {
+            None => {
+                "nodes only: the file gives no elements (name the model beside it to draw them)".to_string()
+            }
+            Some(_) => "nodes only: no element of the model joins two nodes of the file".to_string(),
+        });
+    }
+    if nodes.len() < t.len() {
+        g.notes.push(format!(
+            "{} of the file's {} nodes have no coordinates: not drawn",
+            t.len() - nodes.len(),
+            t.len()
+        ));
+    }
+    g.shapes = t
+        .shapes
+        .iter()
+        .map(|s| table_pos.iter().map(|&p| [s[6 * p], s[6 * p + 1], s[6 * p + 2]]).collect())
+        .collect();
+    g.nodes = nodes;
+    Ok(g)
+}
+
 /// Largest displacement drawn, as a fraction of the model size.
 pub const MODE_SHAPE_AMPLITUDE: f64 = 0.1;
 
 /// Figure 7: undeformed (grey, dashed) and deformed wireframe of mode `mode` (0-based) in
 /// `view`, the translations scaled so the largest is [`MODE_SHAPE_AMPLITUDE`] of the model size.
 pub fn mode_shape(cx: &FigureContext, mode: usize, view: View) -> Result<Figure, PlotError> {
-    let model = &cx.run.artefacts.model;
-    let an = &cx.run.artefacts.analysis;
-    if mode >= an.modes.len() {
-        return Err(PlotError::Invalid(format!("mode {}: the run has {} mode(s)", mode + 1, an.modes.len())));
-    }
-    let dof = |n: usize, k: usize| {
-        an.topology.free_index(n, crate::model::Dof::ALL[k]).map_or(0.0, |i| an.modes.phi[(i, mode)])
+    let a = &cx.run.artefacts;
+    // imported modes: the file's node table ([`imported_geometry`])
+    let (xyz, u, edges, supports, notes, f_hz) = if let Some(im) = &a.imported {
+        if mode >= im.len() {
+            return Err(PlotError::Invalid(format!("mode {}: the run has {} mode(s)", mode + 1, im.len())));
+        }
+        let with = (!a.model.nodes.is_empty()).then_some(&*a.model);
+        let g = imported_geometry(im, with).map_err(PlotError::NotApplicable)?;
+        let u = g.shapes.get(mode).cloned().unwrap_or_default();
+        (g.nodes, u, g.edges, g.supports, g.notes, im.frequency_hz(mode))
+    } else {
+        let model = &a.model;
+        let an = &a.analysis;
+        if mode >= an.modes.len() {
+            return Err(PlotError::Invalid(format!(
+                "mode {}: the run has {} mode(s)",
+                mode + 1,
+                an.modes.len()
+            )));
+        }
+        let dof = |n: usize, k: usize| {
+            an.topology.free_index(n, crate::model::Dof::ALL[k]).map_or(0.0, |i| an.modes.phi[(i, mode)])
+        };
+        let u: Vec<[f64; 3]> = (0..model.nodes.len()).map(|n| [dof(n, 0), dof(n, 1), dof(n, 2)]).collect();
+        let mut edges: Vec<(usize, usize)> = Vec::new();
+        for el in &model.elements {
+            let k = el.kind.node_count().min(el.nodes.len());
+            match k {
+                2 => edges.push((el.nodes[0], el.nodes[1])),
+                3 | 4 => edges.extend((0..k).map(|i| (el.nodes[i], el.nodes[(i + 1) % k]))),
+                _ => {}
+            }
+        }
+        edges.sort_unstable_by_key(|&(a, b)| (a.min(b), a.max(b)));
+        edges.dedup_by_key(|&mut (a, b)| (a.min(b), a.max(b)));
+        let supports = model.supports.iter().map(|s| s.node).collect();
+        (
+            model.nodes.iter().map(|n| n.xyz).collect::<Vec<_>>(),
+            u,
+            edges,
+            supports,
+            Vec::new(),
+            an.frequency_hz(mode),
+        )
     };
-    let u: Vec<[f64; 3]> = (0..model.nodes.len()).map(|n| [dof(n, 0), dof(n, 1), dof(n, 2)]).collect();
     let umax = u.iter().map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()).fold(0.0, f64::max);
-    let size = model.size();
+    let size = extent(&xyz);
     let scale = if umax > 0.0 && size > 0.0 { MODE_SHAPE_AMPLITUDE * size / umax } else { 0.0 };
     let at = |n: usize, s: f64| {
-        let p = model.nodes[n].xyz;
-        view.project([p[0] + s * u[n][0], p[1] + s * u[n][1], p[2] + s * u[n][2]])
+        let p = xyz[n];
+        let d = u.get(n).copied().unwrap_or([0.0; 3]);
+        view.project([p[0] + s * d[0], p[1] + s * d[1], p[2] + s * d[2]])
     };
-    let mut edges: Vec<(usize, usize)> = Vec::new();
-    for el in &model.elements {
-        let k = el.kind.node_count().min(el.nodes.len());
-        match k {
-            2 => edges.push((el.nodes[0], el.nodes[1])),
-            3 | 4 => edges.extend((0..k).map(|i| (el.nodes[i], el.nodes[(i + 1) % k]))),
-            _ => {}
-        }
-    }
-    edges.sort_unstable_by_key(|&(a, b)| (a.min(b), a.max(b)));
-    edges.dedup_by_key(|&mut (a, b)| (a.min(b), a.max(b)));
     let undeformed: Vec<[[f64; 2]; 2]> = edges.iter().map(|&(a, b)| [at(a, 0.0), at(b, 0.0)]).collect();
     let deformed: Vec<[[f64; 2]; 2]> = edges.iter().map(|&(a, b)| [at(a, scale), at(b, scale)]).collect();
-    let mut base: Vec<[f64; 2]> = model.supports.iter().map(|s| at(s.node, 0.0)).collect();
+    let mut base: Vec<[f64; 2]> = supports.iter().map(|&n| at(n, 0.0)).collect();
     base.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     base.dedup();
-    let all = undeformed.iter().chain(&deformed).flat_map(|s| s.iter());
+    // without elements (imported modes without connectivity) the nodes are drawn as points
+    let (still, moved): (Vec<[f64; 2]>, Vec<[f64; 2]>) = if edges.is_empty() {
+        ((0..xyz.len()).map(|n| at(n, 0.0)).collect(), (0..xyz.len()).map(|n| at(n, scale)).collect())
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let all = undeformed.iter().chain(&deformed).flat_map(|s| s.iter()).chain(&still).chain(&moved);
     let (xs, ys): (Vec<f64>, Vec<f64>) = all.map(|p| (p[0], p[1])).unzip();
     let (mut x_lo, mut x_hi) = lin_range(xs.into_iter(), false);
     let (mut y_lo, mut y_hi) = lin_range(ys.into_iter(), false);
@@ -181,7 +365,6 @@ pub fn mode_shape(cx: &FigureContext, mode: usize, view: View) -> Result<Figure,
         }
     }
     let (hx, vy) = view.axes();
-    let f_hz = an.frequency_hz(mode);
     let mut series = vec![
         Series {
             label: "undeformed".into(),
@@ -194,6 +377,18 @@ pub fn mode_shape(cx: &FigureContext, mode: usize, view: View) -> Result<Figure,
             kind: SeriesKind::Segments { segments: deformed, dash: Dash::Solid, width: 2 },
         },
     ];
+    if !still.is_empty() {
+        series.push(Series {
+            label: "undeformed nodes".into(),
+            colour: palette::GREY,
+            kind: SeriesKind::Points { points: still, marker: Marker::Circle, size: 3 },
+        });
+        series.push(Series {
+            label: format!("mode {} nodes", mode + 1),
+            colour: palette::BLUE,
+            kind: SeriesKind::Points { points: moved, marker: Marker::Circle, size: 4 },
+        });
+    }
     if !base.is_empty() {
         series.push(Series {
             label: "supports (base)".into(),
@@ -201,7 +396,7 @@ pub fn mode_shape(cx: &FigureContext, mode: usize, view: View) -> Result<Figure,
             kind: SeriesKind::Points { points: base, marker: Marker::Cross, size: 6 },
         });
     }
-    let annotations = vec![
+    let mut annotations = vec![
         Annotation::value(AnnotationKind::Note, f_hz, "Hz", format!("f{} = {} Hz", mode + 1, sig3(f_hz)))
             .repeated_in_legend(),
         Annotation::note(
@@ -214,6 +409,7 @@ pub fn mode_shape(cx: &FigureContext, mode: usize, view: View) -> Result<Figure,
             ),
         ),
     ];
+    annotations.extend(notes.into_iter().map(|n| Annotation::note(AnnotationKind::Note, n)));
     let panel = Panel {
         title: String::new(),
         x: axis(hx, "m", Scale::Linear, x_lo, x_hi),
@@ -229,4 +425,17 @@ pub fn mode_shape(cx: &FigureContext, mode: usize, view: View) -> Result<Figure,
         None,
         vec![panel],
     ))
+}
+
+/// The largest extent of the bounding box of `xyz` (m; 0 for no nodes).
+fn extent(xyz: &[[f64; 3]]) -> f64 {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in xyz {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
 }

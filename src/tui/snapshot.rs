@@ -34,6 +34,8 @@ pub struct Wireframe {
     pub center: [f64; 3],
     /// Largest extent of the bounding box (m), at least 1 mm.
     pub size: f64,
+    /// Imported modes: what is drawn and what is not (no coordinates, no connectivity).
+    pub notes: Vec<String>,
 }
 
 /// The Model screen's figures.
@@ -229,58 +231,40 @@ pub struct ExportSource {
 fn wireframe(result: &RunResult) -> Wireframe {
     let model = &result.artefacts.model;
     let analysis = &result.artefacts.analysis;
-    let nodes: Vec<[f64; 3]> = model.nodes.iter().map(|n| n.xyz).collect();
-    let mut edges = Vec::new();
-    let mut points = Vec::new();
-    for e in &model.elements {
-        match e.kind {
-            ElementType::B31 | ElementType::B33 | ElementType::T3D2 | ElementType::Spring2 => {
-                if e.nodes.len() >= 2 {
-                    edges.push((e.nodes[0].min(e.nodes[1]), e.nodes[0].max(e.nodes[1])));
-                }
-            }
-            ElementType::S4 | ElementType::S4R | ElementType::S3 => {
-                for i in 0..e.nodes.len() {
-                    let (a, b) = (e.nodes[i], e.nodes[(i + 1) % e.nodes.len()]);
-                    edges.push((a.min(b), a.max(b)));
-                }
-            }
-            ElementType::Mass | ElementType::Spring1 => points.extend(e.nodes.first().copied()),
-            ElementType::C3D4
-            | ElementType::C3D6
-            | ElementType::C3D8
-            | ElementType::C3D8I
-            | ElementType::C3D8R
-            | ElementType::C3D10
-            | ElementType::C3D15
-            | ElementType::C3D20
-            | ElementType::C3D20R => {
-                for [i, j] in crate::element::solid::edges(e.kind) {
-                    if let (Some(&a), Some(&b)) = (e.nodes.get(i), e.nodes.get(j)) {
-                        edges.push((a.min(b), a.max(b)));
-                    }
-                }
-            }
-            // Issue #18 types: quadratic lines and shells drawn through their middle nodes.
-            ElementType::B32 | ElementType::B32R | ElementType::SpringA => {
-                for w in e.nodes.windows(2) {
-                    edges.push((w[0].min(w[1]), w[0].max(w[1])));
-                }
-            }
-            ElementType::S8R | ElementType::S8 | ElementType::S6 => {
-                let c = e.nodes.len() / 2; // corners first, then the midside nodes
-                for i in 0..c {
-                    for (a, b) in [(e.nodes[i], e.nodes[c + i]), (e.nodes[c + i], e.nodes[(i + 1) % c])] {
-                        edges.push((a.min(b), a.max(b)));
-                    }
-                }
-            }
-        }
+    if let Some(imported) = &result.artefacts.imported {
+        // imported modes: the file's node table (coordinates from the model where it has none)
+        let with = (!model.nodes.is_empty()).then_some(&**model);
+        return match report::imported_geometry(imported, with) {
+            Ok(g) => framed(g.nodes, g.edges, g.points, g.shapes, g.notes),
+            Err(why) => framed(Vec::new(), Vec::new(), Vec::new(), Vec::new(), vec![why]),
+        };
     }
-    edges.sort_unstable();
-    edges.dedup();
-    points.sort_unstable();
-    points.dedup();
+    let nodes: Vec<[f64; 3]> = model.nodes.iter().map(|n| n.xyz).collect();
+    let (edges, points) = report::element_edges(model);
+    let phi = &analysis.modes.phi;
+    let shapes = (0..analysis.modes.len())
+        .map(|j| {
+            (0..nodes.len())
+                .map(|n| {
+                    std::array::from_fn(|k| {
+                        analysis.topology.free_index(n, Dof::ALL[k]).map_or(0.0, |i| phi[(i, j)])
+                    })
+                })
+                .collect()
+        })
+        .collect();
+    framed(nodes, edges, points, shapes, Vec::new())
+}
+
+/// The wireframe of `nodes`: its bounding box, and the shapes scaled so the largest
+/// translation of each is 1.
+fn framed(
+    nodes: Vec<[f64; 3]>,
+    edges: Vec<(usize, usize)>,
+    points: Vec<usize>,
+    mut shapes: Vec<Vec<[f64; 3]>>,
+    notes: Vec<String>,
+) -> Wireframe {
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
     for p in &nodes {
@@ -294,28 +278,17 @@ fn wireframe(result: &RunResult) -> Wireframe {
     } else {
         (std::array::from_fn(|k| 0.5 * (lo[k] + hi[k])), (0..3).map(|k| hi[k] - lo[k]).fold(1e-3, f64::max))
     };
-    let phi = &analysis.modes.phi;
-    let shapes = (0..analysis.modes.len())
-        .map(|j| {
-            let mut s: Vec<[f64; 3]> = (0..nodes.len())
-                .map(|n| {
-                    std::array::from_fn(|k| {
-                        analysis.topology.free_index(n, Dof::ALL[k]).map_or(0.0, |i| phi[(i, j)])
-                    })
-                })
-                .collect();
-            let big = s.iter().map(|u| u.iter().map(|x| x * x).sum::<f64>()).fold(0.0, f64::max).sqrt();
-            if big > 0.0 {
-                for u in &mut s {
-                    for x in u.iter_mut() {
-                        *x /= big;
-                    }
+    for s in &mut shapes {
+        let big = s.iter().map(|u| u.iter().map(|x| x * x).sum::<f64>()).fold(0.0, f64::max).sqrt();
+        if big > 0.0 {
+            for u in s.iter_mut() {
+                for x in u.iter_mut() {
+                    *x /= big;
                 }
             }
-            s
-        })
-        .collect();
-    Wireframe { nodes, edges, points, shapes, center, size }
+        }
+    }
+    Wireframe { nodes, edges, points, shapes, center, size, notes }
 }
 
 fn model_view(result: &RunResult) -> ModelView {
@@ -349,7 +322,7 @@ fn model_view(result: &RunResult) -> ModelView {
     supported.dedup();
     ModelView {
         file: result.model.file.clone(),
-        nodes: model.nodes.len(),
+        nodes: result.model.nodes,
         elements,
         free_dofs: result.model.free_dofs,
         total_mass: analysis.total_mass,

@@ -534,3 +534,78 @@ fn the_basis_file_keys_the_import_and_is_watched() {
     assert_eq!((pipeline.imported.reads, third.counters.basis), (2, 2));
     assert_eq!(third.cases[0].modes[0].f_hz, 1.5);
 }
+
+// ---------------------------------------------------------------- the geometry drawn
+
+/// Two modes on three grids without coordinates (a Nastran `.f06`/`.pch` gives none).
+fn grids_without_coordinates() -> deckspec::modal::ImportedModes {
+    use deckspec::modal::imported::{ImportedMode, NodeTable};
+    let mut m = deckspec::modal::ImportedModes::new("job.f06", "Nastran .f06");
+    for (number, omega) in [(1, 10.0), (2, 20.0)] {
+        m.modes.push(ImportedMode { number, omega, generalized_mass: 1.0, participation: None, loc: None });
+    }
+    let mut t = NodeTable::new(vec![1, 2, 3], vec![None; 3], vec![true; 3]);
+    t.shapes = (0..2).map(|j| (0..18).map(|i| f64::from(i + 100 * j)).collect()).collect();
+    m.nodes = Some(t);
+    m
+}
+
+/// Without coordinates and without a model the Model screen says so (exact text); with the
+/// model beside the file its grids are drawn at the model's coordinates, joined by its
+/// elements, the translations taken from the file's table.
+#[test]
+fn grids_without_coordinates_are_drawn_at_the_models() {
+    let m = grids_without_coordinates();
+    assert_eq!(
+        deckspec::report::imported_geometry(&m, None),
+        Err("no geometry: the file (Nastran .f06) gives no node coordinates; name the model beside it, \
+             [model] model = \"….inp\", to draw the mode shapes"
+            .to_string())
+    );
+    let inp = "*NODE\n1, 0, 0, 0\n2, 0, 0, 1\n3, 0, 0, 2\n9, 5, 5, 5\n*ELEMENT, TYPE=T3D2, ELSET=BARS\n10, 1, 2\n11, 2, 3\n12, 3, 9\n\
+               *MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n*SOLID SECTION, ELSET=BARS, MATERIAL=STEEL\n1e-4\n";
+    let model = deckspec::input::parse_inp_str(inp, "m.inp").expect("model");
+    let g = deckspec::report::imported_geometry(&m, Some(&model)).expect("geometry");
+    assert_eq!(g.nodes, [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 2.0]]);
+    assert_eq!(g.edges, [(0, 1), (1, 2)], "element 12 ends at node 9, which the file does not have");
+    assert!(g.notes.is_empty(), "{:?}", g.notes);
+    assert_eq!(g.shapes[1][2], [112.0, 113.0, 114.0], "mode 2, grid 3: ux uy uz of the table");
+    // grids 1 and 2 at the model's nodes, grid 3 not in the model; its one bar ends at node 7
+    let section = "*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n\
+                   *SOLID SECTION, ELSET=BARS, MATERIAL=STEEL\n1e-4\n";
+    let inp = format!(
+        "*NODE\n1, 0, 0, 0\n2, 0, 0, 1\n7, 1, 1, 1\n*ELEMENT, TYPE=T3D2, ELSET=BARS\n5, 2, 7\n{section}"
+    );
+    let only_two = deckspec::input::parse_inp_str(&inp, "m.inp").expect("model");
+    let g = deckspec::report::imported_geometry(&m, Some(&only_two)).expect("geometry");
+    assert_eq!(g.nodes.len(), 2);
+    assert_eq!(
+        g.notes,
+        [
+            "nodes only: no element of the model joins two nodes of the file",
+            "1 of the file's 3 nodes have no coordinates: not drawn"
+        ]
+    );
+}
+
+/// A `.frd` gives its element block: the cantilever's 20 expanded bricks (CalculiX he8, a
+/// chain of 21 four-node sections) are drawn along their 164 distinct edges (4 × 21 around
+/// the sections, 4 × 20 along; counted from the fixture's `3C` block), at the `.frd`'s node
+/// coordinates. The beam node 21 is in the `.dat` only: without the model it has no
+/// coordinates and is left out, and the screen says so.
+#[test]
+fn a_frd_is_drawn_along_its_element_block() {
+    use deckspec::input::modal::{Units, read_calculix};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/modal/ccx");
+    let m = read_calculix(&dir.join("cantilever.frd"), Some(Units::SI)).expect("reads");
+    let t = m.nodes.as_ref().expect("table");
+    assert_eq!(t.edges.len(), 164);
+    let at = |id: u64| t.position(id).expect("node");
+    assert!(t.edges.contains(&(at(22).min(at(23)), at(22).max(at(23)))), "node 22–23: a section's edge");
+    let g = deckspec::report::imported_geometry(&m, None).expect("geometry");
+    assert_eq!(g.nodes.len(), 84);
+    assert_eq!(g.edges.len(), 164);
+    assert_eq!(g.notes, ["1 of the file's 85 nodes have no coordinates: not drawn"]);
+    assert_eq!(g.shapes.len(), m.len());
+    assert_eq!(g.nodes[0], t.xyz[0].expect("node 22 has coordinates"));
+}

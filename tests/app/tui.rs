@@ -767,3 +767,117 @@ fn control_characters_in_user_strings_never_reach_the_terminal() {
     view::scrub(&mut raw);
     assert_eq!((raw[(0, 0)].symbol(), raw[(1, 0)].symbol()), ("a", "\u{fffd}"));
 }
+
+// ---------------------------------------------------------------- imported modes (#22)
+
+/// The tutorial project on the example basis (`assets/examples/basis.json`: the tutorial's
+/// own modes exported with `--export-basis`, every node), with `model = "mast.inp"` beside it
+/// when `with_model`; one real pipeline run on a copy, paths and timings fixed.
+fn imported_snapshot(with_model: bool) -> Arc<ProjectSnapshot> {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let src = root.join("projects/tutorial-mast");
+    std::fs::copy(src.join("mast.inp"), tmp.path().join("mast.inp")).expect("copy the model");
+    std::fs::copy(root.join("assets/examples/basis.json"), tmp.path().join("basis.json"))
+        .expect("copy the basis");
+    let text = std::fs::read_to_string(src.join("project.toml")).expect("read");
+    let start = text.find("[model]").expect("[model]");
+    let end = text.find("[damping]").expect("[damping]");
+    let model = if with_model {
+        "[model]\nbasis = \"basis.json\"\nmodel = \"mast.inp\""
+    } else {
+        "[model]\nbasis = \"basis.json\""
+    };
+    let text = format!("{}{model}\n\n{}", &text[..start], &text[end..]);
+    std::fs::write(tmp.path().join("project.toml"), text).expect("write");
+    let project = load(tmp.path()).expect("loads");
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let result = p.run(&project, None).expect("runs on the basis");
+    let mut snap = ProjectSnapshot::from_run(&project, result);
+    snap.project = "projects/tutorial-mast".into();
+    snap.model.file = "projects/tutorial-mast/basis.json".into();
+    snap.timings = Default::default();
+    let shown = tmp.path().display().to_string();
+    for w in snap.model.warnings.iter_mut().chain(&mut snap.warnings) {
+        *w = w.replace(&shown, "projects/tutorial-mast");
+    }
+    Arc::new(snap)
+}
+
+/// Largest difference between two sets of per-mode nodal translations (each scaled to a
+/// largest translation of 1 by the snapshot).
+fn shape_difference(a: &[Vec<[f64; 3]>], b: &[Vec<[f64; 3]>]) -> f64 {
+    assert_eq!(a.len(), b.len(), "modes");
+    a.iter()
+        .zip(b)
+        .flat_map(|(p, q)| {
+            assert_eq!(p.len(), q.len(), "nodes");
+            p.iter().zip(q).flat_map(|(u, v)| (0..3).map(move |k| (u[k] - v[k]).abs()))
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The Model screen draws imported mode shapes from the file's node table: the example
+/// basis holds the tutorial's own modes, so its wireframe is the solved one's — the same
+/// node coordinates (the file carries every double), the same shapes (1e-12 of the largest
+/// translation: the shapes are exported to the last digit and divided by √(φᵀMφ) = 1), with
+/// the nodes as points when no element is known, and the model's edges, masses and springs
+/// with `model = "mast.inp"` beside it.
+#[test]
+fn model_screen_draws_imported_mode_shapes() {
+    let solved = fixture();
+    let nodes_only = imported_snapshot(false);
+    let w = &nodes_only.model.wire;
+    assert_eq!(w.nodes, solved.model.wire.nodes, "the file's node table, in model order");
+    assert!(w.edges.is_empty() && w.points.is_empty());
+    assert_eq!(w.notes, ["nodes only: the file gives no elements (name the model beside it to draw them)"]);
+    let d = shape_difference(&w.shapes, &solved.model.wire.shapes);
+    assert!(d <= 1e-12, "shapes differ by {d:e}");
+    assert_eq!(nodes_only.model.nodes, solved.model.nodes);
+
+    let with_model = imported_snapshot(true);
+    let m = &with_model.model.wire;
+    assert_eq!(m.nodes, solved.model.wire.nodes);
+    assert_eq!(m.edges, solved.model.wire.edges, "the model's elements");
+    assert_eq!(m.points, solved.model.wire.points, "the lamp's point mass");
+    assert!(m.notes.is_empty(), "{:?}", m.notes);
+    let d = shape_difference(&m.shapes, &solved.model.wire.shapes);
+    assert!(d <= 1e-12, "shapes differ by {d:e}");
+
+    // The mode-shape figure (PNG export) draws the same: the nodes as points without
+    // elements, the mast's 12 beams with the model.
+    for (snap, beams) in [(&nodes_only, 0), (&with_model, 12)] {
+        use deckspec::plot::SeriesKind;
+        let src = snap.source.as_ref().expect("the run is kept for export");
+        let cx = deckspec::report::FigureContext::new(&src.run, &src.project);
+        let f = deckspec::report::mode_shape(&cx, 0, deckspec::report::View::Iso).expect("figure");
+        let series = &f.panels[0].series;
+        let segments = series.iter().find(|s| s.label == "mode 1 (1.67 Hz)").map(|s| match &s.kind {
+            SeriesKind::Segments { segments, .. } => segments.len(),
+            _ => usize::MAX,
+        });
+        assert_eq!(segments, Some(beams), "{:?}", series.iter().map(|s| &s.label).collect::<Vec<_>>());
+        let points = series.iter().find(|s| s.label == "mode 1 nodes").map(|s| match &s.kind {
+            SeriesKind::Points { points, .. } => points.len(),
+            _ => usize::MAX,
+        });
+        assert_eq!(points, (beams == 0).then_some(13));
+    }
+
+    for (snap, name) in [(nodes_only, "model_imported"), (with_model, "model_imported_with_model")] {
+        let mut app = app_with(ColorMode::Sixteen, snap);
+        app.screen = Screen::Model;
+        // a quarter period into the animation: the shape at its largest
+        app.view.phase = std::f64::consts::FRAC_PI_2;
+        for (w, h) in [(80, 24), (160, 48)] {
+            let t = text(&render(&app, w, h));
+            assert!(t.contains("modes      imported,"), "{t}");
+            insta::assert_snapshot!(format!("{name}_{w}x{h}"), t);
+        }
+        // animated: at rest (phase 0) the wireframe is drawn elsewhere
+        let moving = text(&render(&app, 160, 48));
+        app.view.phase = 0.0;
+        assert_ne!(text(&render(&app, 160, 48)), moving, "{name}: the shape moves with the phase");
+    }
+}

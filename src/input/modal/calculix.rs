@@ -111,6 +111,18 @@ pub fn combine(
     if replaced > 0 {
         out.note_at(None, format!("{replaced} nodal displacements (all modes) taken from the .dat's *NODE PRINT (7 digits) instead of the .frd (6 digits)"));
     }
+    // the element block's edges between nodes of the table (for drawing)
+    for (kind, ids) in &frd.elements {
+        for [i, j] in super::frd::element_edges(*kind) {
+            if let (Some(a), Some(b)) =
+                (ids.get(i).and_then(|&n| table.position(n)), ids.get(j).and_then(|&n| table.position(n)))
+            {
+                table.edges.push((a.min(b), a.max(b)));
+            }
+        }
+    }
+    table.edges.sort_unstable();
+    table.edges.dedup();
     out.nodes = Some(table);
     match dat {
         None => out.note_at(None, "no .dat beside the .frd: no participation factors or total masses"),

@@ -6,8 +6,10 @@
 //! `UDATE`), `    2C` node block with ` -1` lines (I5 or I10 node number by the block's format
 //! flag, 3E12.5 coordinates) closed by ` -3`, `    1P` parameter lines, `  100C` result block
 //! headers (value = frequency in cycles per time, mode number, `MODAL`), ` -4 DISP`, ` -5`
-//! component lines, ` -1`/` -2` data lines, ` -3` block end, ` 9999` file end. Element blocks
-//! (`3C`) and other datasets (`STRESS`, …) are skipped. CalculiX 2.20 writes no rotations to
+//! component lines, ` -1`/` -2` data lines, ` -3` block end, ` 9999` file end. The element
+//! block (`3C`: ` -1` element, type, group, material; ` -2` node numbers, I5 or I10 by the
+//! format flag) is read for its connectivity (the workbench draws it); other datasets
+//! (`STRESS`, …) are skipped. CalculiX 2.20 writes no rotations to
 //! the `.frd` (beams and shells are expanded into bricks, whose nodes carry the `DISP`); binary
 //! `.frd` files (format flag 2) are refused.
 
@@ -36,7 +38,29 @@ pub struct Frd {
     pub date: Option<String>,
     /// Node ids and coordinates of the node block.
     pub nodes: Vec<(u64, [f64; 3])>,
+    /// The element block: (frd element type, node ids) per element, in file order (types:
+    /// 1 he8, 2 pe6, 3 te4, 4 he20, 5 pe15, 6 te10, 7 tr3, 8 tr6, 9 qu4, 10 qu8, 11 be2,
+    /// 12 be3; corner nodes first).
+    pub elements: Vec<(u32, Vec<u64>)>,
     pub modes: Vec<FrdMode>,
+}
+
+/// The edges of a `.frd` element of type `kind` between its corner nodes (positions in its
+/// node list): the wireframe the workbench draws. A 3-node beam (be3: ends first, then the
+/// middle node) is drawn through its middle node; unknown types have none.
+pub fn element_edges(kind: u32) -> Vec<[usize; 2]> {
+    use crate::model::ElementType;
+    let ring = |n: usize| (0..n).map(|i| [i, (i + 1) % n]).collect();
+    match kind {
+        1 | 4 => crate::element::solid::edges(ElementType::C3D8),
+        2 | 5 => crate::element::solid::edges(ElementType::C3D6),
+        3 | 6 => crate::element::solid::edges(ElementType::C3D4),
+        7 | 8 => ring(3),
+        9 | 10 => ring(4),
+        11 => vec![[0, 1]],
+        12 => vec![[0, 2], [2, 1]],
+        _ => Vec::new(),
+    }
 }
 
 fn err(file: &str, line: usize, msg: impl Into<String>) -> ModelError {
@@ -186,6 +210,7 @@ pub fn parse_frd(text: &str, file: &str) -> Result<Frd, ModelError> {
             continue;
         }
         if key.starts_with("3C") {
+            let width = if format_flag(line, file, n)? { 10 } else { 5 };
             loop {
                 let Some((m, l)) = lines.next() else {
                     return Err(err(file, n, "truncated: the element block (3C) has no \" -3\" end record"));
@@ -193,6 +218,30 @@ pub fn parse_frd(text: &str, file: &str) -> Result<Frd, ModelError> {
                 last_line = m;
                 if l.starts_with(" -3") {
                     break;
+                }
+                if l.starts_with(" -1") {
+                    let kind: u32 = l
+                        .get(3 + width..8 + width)
+                        .and_then(|s| s.trim().parse().ok())
+                        .ok_or_else(|| err(file, m, "element block: unreadable element type"))?;
+                    frd.elements.push((kind, Vec::new()));
+                } else if l.starts_with(" -2") {
+                    let Some((_, nodes)) = frd.elements.last_mut() else {
+                        return Err(err(
+                            file,
+                            m,
+                            "element block: node numbers before an element (\" -1\") line",
+                        ));
+                    };
+                    let mut at = 3;
+                    while let Some(f) = l.get(at..(at + width).min(l.len())).filter(|f| !f.trim().is_empty())
+                    {
+                        let id: u64 = f.trim().parse().map_err(|_| {
+                            err(file, m, format!("element block: unreadable node number \"{}\"", f.trim()))
+                        })?;
+                        nodes.push(id);
+                        at += width;
+                    }
                 }
             }
             continue;

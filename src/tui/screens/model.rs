@@ -75,10 +75,61 @@ fn wire_canvas(frame: &mut Frame, area: Rect, app: &App, w: &Wireframe, mode: us
                 let (x2, y2) = project(deformed[b], c, &v);
                 ctx.draw(&CLine { x1, y1, x2, y2, color: live });
             }
+            if w.edges.is_empty() {
+                paint_nodes(
+                    ctx,
+                    w,
+                    &deformed,
+                    &v,
+                    (shape.is_some() && app.theme.mode != ColorMode::Mono).then_some(undeformed),
+                    live,
+                );
+            }
             let pts: Vec<(f64, f64)> = w.points.iter().map(|&i| project(deformed[i], c, &v)).collect();
             ctx.draw(&Points { coords: &pts, color: mass });
         });
     frame.render_widget(canvas, area);
+}
+
+/// A wireframe without edges (imported modes without elements): every node as a point, at
+/// rest in `still` (if given) and moving in `live`.
+fn paint_nodes(
+    ctx: &mut ratatui::widgets::canvas::Context,
+    w: &Wireframe,
+    deformed: &[[f64; 3]],
+    v: &ViewState,
+    still: Option<Color>,
+    live: Color,
+) {
+    if let Some(colour) = still {
+        let rest: Vec<(f64, f64)> = w.nodes.iter().map(|&p| project(p, w.center, v)).collect();
+        ctx.draw(&Points { coords: &rest, color: colour });
+        ctx.layer();
+    }
+    let moving: Vec<(f64, f64)> = deformed.iter().map(|&p| project(p, w.center, v)).collect();
+    ctx.draw(&Points { coords: &moving, color: live });
+}
+
+/// The wireframe's area for imported modes: why nothing is drawn (no coordinates), or the
+/// canvas with what is drawn and what is not in a line below it.
+fn imported_canvas(frame: &mut Frame, area: Rect, app: &App, w: &Wireframe, mode: usize, title: String) {
+    let t = app.theme;
+    if w.nodes.is_empty() {
+        let lines: Vec<Line> =
+            w.notes.iter().map(|n| Line::styled(printable(n).into_owned(), t.warning())).collect();
+        frame.render_widget(
+            Paragraph::new(lines).wrap(Wrap { trim: false }).block(block(app, "mode shapes")),
+            area,
+        );
+        return;
+    }
+    let width = usize::from(area.width).max(1);
+    let lines: usize = w.notes.iter().map(|n| n.chars().count().div_ceil(width)).sum();
+    let h = u16::try_from(lines).unwrap_or(u16::MAX).min(area.height / 4);
+    let [canvas, notes] = Layout::vertical([Constraint::Min(0), Constraint::Length(h)]).areas(area);
+    wire_canvas(frame, canvas, app, w, mode, title);
+    let lines: Vec<Line> = w.notes.iter().map(|n| Line::styled(printable(n).into_owned(), t.dim())).collect();
+    frame.render_widget(Paragraph::new(lines).wrap(Wrap { trim: false }), notes);
 }
 
 fn facts(m: &ModelView) -> Vec<Line<'static>> {
@@ -157,7 +208,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
         None => "wireframe".into(),
     };
     let [canvas, hint] = Layout::vertical([Constraint::Min(0), Constraint::Length(1)]).areas(right);
-    wire_canvas(frame, canvas, app, &s.model.wire, mode, title);
+    if s.model.modes_from.is_some() {
+        imported_canvas(frame, canvas, app, &s.model.wire, mode, title);
+    } else {
+        wire_canvas(frame, canvas, app, &s.model.wire, mode, title);
+    }
     frame.render_widget(
         Paragraph::new(Span::styled(
             "j/k mode  space animate  a/d rotate  w/s tilt  +/- zoom  0 reset  m markers",
