@@ -609,3 +609,30 @@ fn a_frd_is_drawn_along_its_element_block() {
     assert_eq!(g.shapes.len(), m.len());
     assert_eq!(g.nodes[0], t.xyz[0].expect("node 22 has coordinates"));
 }
+
+/// The `.frd` element block's bad records, each with its exact message (line 65 is the
+/// springs fixture's first element line, 66 its node line).
+#[test]
+fn bad_frd_element_records_are_errors() {
+    use deckspec::input::modal::frd::parse_frd;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/modal/ccx/springs.frd");
+    let text = std::fs::read_to_string(path).expect("fixture");
+    let edit = |line: usize, with: &str| {
+        let mut l: Vec<&str> = text.lines().collect();
+        l[line - 1] = with;
+        l.join("\n") + "\n"
+    };
+    let error = |t: String| parse_frd(&t, "job.frd").expect_err("refused").to_string();
+    assert_eq!(
+        error(edit(65, " -1       110   xx    0    1")),
+        "job.frd:65:1: element block: unreadable element type"
+    );
+    assert_eq!(
+        error(edit(66, " -2         1        2x")),
+        "job.frd:66:1: element block: unreadable node number \"2x\""
+    );
+    assert_eq!(
+        error(edit(65, " -2         1         2")),
+        "job.frd:65:1: element block: node numbers before an element (\" -1\") line"
+    );
+}
