@@ -924,6 +924,7 @@ fn long_term_utilisation_of_one_or_more_is_flagged() {
     };
     assert_eq!(at("1.000 "), error.expect("an error colour"), "utilisation 1 fails");
     assert_ne!(at("0.9990"), error.expect("an error colour"), "utilisation 0.999 passes");
+}
 
 // ---------------------------------------------------------------- imported modes (#22)
 
