@@ -251,6 +251,92 @@ impl DeckKernel {
     }
 }
 
+/// One rank-1 term of a deposit (see [`DeckKernel::deposit_terms`]): wave node `node`'s
+/// spectral density S_η contributes `coef` · S_η · v vᴴ to row `row` of the deck table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DepositTerm {
+    /// Index of the wave node (into the kernel's `omega`, plus the caller's offset).
+    pub node: usize,
+    /// Row of the uniform encounter-frequency table.
+    pub row: usize,
+    /// Non-negative coefficient: half the wave cell × the fraction deposited in the row / the
+    /// row's trapezoid weight × the direction weight.
+    pub coef: f64,
+    /// The node's transfer A (conjugated in a cell of negative encounter frequency).
+    pub v: [Complex64; 6],
+}
+
+impl DeckKernel {
+    /// The deposit as a linear map: the table that [`Self::deposit`] and [`finish`] build from
+    /// a spectrum S_η is S_row = Σ over the terms of that row of coef · S_η(ω_node) · v vᴴ
+    /// (each wave cell adds ½Δω (S_η,i A_i A_iᴴ + S_η,i+1 A_i+1 A_i+1ᴴ), conjugated when its
+    /// encounter frequency is negative, split over the rows it overlaps; `finish` divides by
+    /// the row's trapezoid weight). The same cells, fractions and conjugations as `deposit`, for
+    /// a table of `n` rows spaced `h` (tested equal to it to rounding). `offset` is added to
+    /// the node indices (several kernels in one vector of spectrum values).
+    pub fn deposit_terms(&self, weight: f64, h: f64, n: usize, offset: usize) -> Vec<DepositTerm> {
+        let wts = super::encounter::node_weights(h, n);
+        let mut out = Vec::with_capacity(4 * self.omega.len());
+        for i in 0..self.omega.len() - 1 {
+            let half = 0.5 * (self.omega[i + 1] - self.omega[i]);
+            let (e0, e1) = (self.omega_e[i], self.omega_e[i + 1]);
+            let negative = e0 + e1 < 0.0;
+            let vec_of = |a: &[Complex64; 6]| -> [Complex64; 6] {
+                if negative { std::array::from_fn(|k| a[k].conj()) } else { *a }
+            };
+            let (p, q) = (vec_of(&self.accel[i]), vec_of(&self.accel[i + 1]));
+            let (x0, x1) = (e0.abs(), e1.abs());
+            for_each_overlap(x0.min(x1), x0.max(x1), h, n, |k, f| {
+                let coef = weight * half * f / wts[k];
+                out.push(DepositTerm { node: offset + i, row: k, coef, v: p });
+                out.push(DepositTerm { node: offset + i + 1, row: k, coef, v: q });
+            });
+        }
+        out
+    }
+}
+
+/// The deck table of `n` rows spaced `h` that the deposit `terms` give for the spectrum values
+/// `values` (indexed by the terms' nodes): S_row = Σ coef · value · v vᴴ, the linear law, mean
+/// `mean`. With the values S_η(ω_node) of a kernel's nodes this is [`DeckKernel::deposit`]
+/// followed by [`finish`] (the same sums, associated per term).
+pub fn table_from_terms(terms: &[DepositTerm], values: &[f64], h: f64, n: usize, mean: [f64; 6]) -> DeckPsd {
+    let mut s = vec![[[Complex64::new(0.0, 0.0); 6]; 6]; n];
+    for t in terms {
+        let x = values.get(t.node).copied().unwrap_or(0.0) * t.coef;
+        if x == 0.0 || t.row >= n {
+            continue;
+        }
+        let m = &mut s[t.row];
+        for a in 0..6 {
+            for b in a..6 {
+                m[a][b] += t.v[a] * t.v[b].conj() * x;
+            }
+        }
+    }
+    for m in &mut s {
+        for a in 0..6 {
+            m[a][a].im = 0.0;
+            for b in a + 1..6 {
+                m[b][a] = m[a][b].conj();
+            }
+        }
+    }
+    let omega = (0..n).map(|k| k as f64 * h).collect();
+    DeckPsd { omega, s, mean, interpolation: Interpolation::Linear }
+}
+
+/// The variance of `spectrum` over its whole support ([`WaveSpectrum::support`]) by the
+/// 2,000-point trapezoid: the denominator of [`DeckReport::wave_variance_fraction`].
+pub fn support_variance(spectrum: &WaveSpectrum) -> f64 {
+    let (slo, shi) = spectrum.support();
+    let n = 2000;
+    let hh = (shi - slo) / n as f64;
+    (0..=n)
+        .map(|i| (if i == 0 || i == n { 0.5 } else { 1.0 }) * hh * spectrum.density(slo + i as f64 * hh))
+        .sum::<f64>()
+}
+
 /// Assembles a [`DeckPsd`] from accumulated upper triangles on the uniform grid (control-volume
 /// averages: [`Interpolation::Linear`], module docs).
 pub fn finish(acc: &[[Complex64; 21]], h: f64, mean: [f64; 6]) -> DeckPsd {
@@ -383,15 +469,7 @@ pub fn deck_psd_from_kernels(
     // The spectrum's variance over its whole support (2,000-point trapezoid), for the covered
     // fraction; `inside` is the same integral on the kernel's grid.
     let (slo, shi) = spectrum.support();
-    let total = if (slo, shi) == range {
-        inside
-    } else {
-        let n = 2000;
-        let hh = (shi - slo) / n as f64;
-        (0..=n)
-            .map(|i| (if i == 0 || i == n { 0.5 } else { 1.0 }) * hh * spectrum.density(slo + i as f64 * hh))
-            .sum::<f64>()
-    };
+    let total = if (slo, shi) == range { inside } else { support_variance(spectrum) };
     let fold = fold_points(request.speed_m_s, request.heading_rad)
         .filter(|(f, _)| *f > range.0 && *f < range.1)
         .map(|(f, _)| (f, encounter_omega(f, request.speed_m_s, request.heading_rad)));

@@ -24,11 +24,15 @@
 //! design_fatigue_factor = 2          # default 1: utilisation = DFF × damage
 //! ```
 //!
-//! Each cell is the case itself with Hs, Tp and the heading put in and gives the moments the
-//! same sea state gives as a `[[case]]`, bit for bit: the same spectrum, the deck PSD on the
-//! deck-motion kernel shared by the cells of one heading and wave range (as a `[[sweep]]`
-//! shares it, see [`super::sweep`]), and the same PSD engine. The grid-convergence check runs
-//! at the corner cells of each heading only (why that suffices: [`super::sweep`]). A cell of
+//! Each cell is the case itself with Hs, Tp and the heading put in, evaluated by the
+//! sea-state evaluator shared with the sweeps ([`super::seastate`]): one deck kernel,
+//! encounter table, integration grid and set of moment weights per heading, each cell one
+//! dot product of its spectrum with the weights per output and moment. Its moments are those
+//! of the same sea state as a `[[case]]` within the engine's grid-convergence tolerance (a
+//! second discretisation of the same integrals, at least as fine; tested to 1e-3); a
+//! one-cell set is the case's own discretisation, equal to rounding. The grid-convergence
+//! check runs at the corner cells of each heading on the shared grid (why that suffices:
+//! [`super::sweep`]). A cell of
 //! probability 0 is not run. Peaks are counted with Rice's distribution of the maxima of |y|
 //! (both signs, at twice the peak rate), as the cases report E[max |y|].
 
@@ -37,30 +41,24 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use super::ProjectError;
 use super::file::{CaseKind, CaseSpec, Ctx, Loc, OutputQuantity, OutputSpec, Project};
-use super::pipeline::{
-    case_files, case_vessel, hash_parts, sea_deck_psd, sea_kernel, sea_request, sea_spectrum,
-};
+use super::pipeline::{case_files, hash_parts};
 use super::worker::{Cancel, RunStop};
-use crate::excitation::deck::{DeckOptions, wave_range};
 use crate::excitation::sea_state::ScatterDiagram;
 use crate::modal::ModalBasis;
 use crate::response::extremes::MaxOf;
 use crate::response::fatigue::FatigueSpec;
 use crate::response::fatigue::damage::{DamageMethod, ZhaoBakerVariant};
 use crate::response::fatigue::sn::{Environment, SnCurve};
-use crate::response::grid::GridOptions;
 use crate::response::longterm::report::{FatigueInput, LongTermSetReport, OutputInput, evaluate_set};
 use crate::response::longterm::{
     CellSet, DEFAULT_RETURN_PERIODS_YEARS, Exposure, HeadingDistribution, LongTermOptions,
 };
 use crate::response::peaks::PeakModel;
-use crate::response::psd::{PsdEngine, PsdOptions};
 use crate::response::stats::Moments;
 
 /// Largest number of cells (headings × Hs × Tp) of one set.
@@ -374,20 +372,12 @@ pub struct LongTermResult {
     pub max_of: MaxOf,
     /// Sea states run (cells of non-zero probability).
     pub sea_states: usize,
-    /// Deck-motion kernels built (one per heading and wave range).
+    /// Deck-motion kernels built (one per heading).
     pub deck_kernels: usize,
     /// The fatigue outputs ranked by utilisation, largest first.
     pub fatigue_ranking: Vec<FatigueUtilisation>,
     /// Normalisations and the cells' distinct warnings.
     pub warnings: Vec<String>,
-}
-
-struct Point {
-    cell: usize,
-    case: CaseSpec,
-    spectrum: crate::excitation::wave::WaveSpectrum,
-    request: crate::excitation::deck::DeckRequest,
-    range: (f64, f64),
 }
 
 /// Long-term stage: every cell of `spec`'s scatter diagram × headings over `case` on `basis`
@@ -423,122 +413,62 @@ pub fn long_term_stage(
         let c = &cells.cells[i];
         format!("{head}: sea state Hs = {} m, Tp = {} s, heading = {}°: {e}", c.hs_m, c.tp_s, c.heading_deg)
     };
-    let vessel = case_vessel(project, case, files)?;
-    let points = cells
-        .cells
+    let run_cells: Vec<usize> = (0..cells.len()).filter(|&i| cells.cells[i].probability > 0.0).collect();
+    let states: Vec<CaseSpec> = run_cells
         .iter()
-        .enumerate()
-        .filter(|(_, c)| c.probability > 0.0)
-        .map(|(i, c)| {
-            let mut pc = case.clone();
-            if let CaseKind::Sea { sea, heading_deg, .. } = &mut pc.kind {
-                sea.hs = c.hs_m;
-                sea.tp = c.tp_s;
-                *heading_deg = c.heading_deg;
-            }
-            let CaseKind::Sea { sea, .. } = &pc.kind else {
-                return Err(ProjectError::Input(at(i, "not a sea case".into())));
-            };
-            let spectrum = sea_spectrum(sea).map_err(|e| ProjectError::Input(at(i, e.to_string())))?;
-            let request =
-                sea_request(&pc).ok_or_else(|| ProjectError::Input(at(i, "not a sea case".into())))?;
-            let range = wave_range(&spectrum, &vessel, &DeckOptions::default())
-                .map_err(|e| ProjectError::Input(at(i, e.to_string())))?;
-            Ok(Point { cell: i, case: pc, spectrum, request, range })
+        .map(|&i| {
+            let c = &cells.cells[i];
+            super::seastate::state_case(case, c.hs_m, c.tp_s, c.heading_deg)
         })
-        .collect::<Result<Vec<_>, ProjectError>>()?;
-    // One deck kernel per distinct (heading, wave range), shared by its cells.
-    let mut kernel_of: Vec<usize> = Vec::with_capacity(points.len());
-    let mut firsts: Vec<usize> = Vec::new();
-    let mut index: HashMap<(u64, u64, u64), usize> = HashMap::new();
-    for (n, p) in points.iter().enumerate() {
-        let key = (p.request.heading_rad.to_bits(), p.range.0.to_bits(), p.range.1.to_bits());
-        let k = *index.entry(key).or_insert_with(|| {
-            firsts.push(n);
-            firsts.len() - 1
-        });
-        kernel_of.push(k);
-    }
-    let kernels = firsts
-        .par_iter()
-        .map(|&f| {
-            let p = &points[f];
-            sea_kernel(project, &p.case, &p.spectrum, &vessel, &p.request).map(|(k, _)| k).map_err(|e| {
-                let m = at(p.cell, e.to_string());
-                match e {
-                    ProjectError::Input(_) => ProjectError::Input(m),
-                    ProjectError::Analysis(_) => ProjectError::Analysis(m),
-                }
-            })
-        })
-        .collect::<Result<Vec<_>, ProjectError>>()?;
+        .collect();
     // Grid-convergence check at the corners (Hs and Tp extremes among the cells run) of each
     // heading.
     let corner: Vec<usize> = {
         let mut out = Vec::new();
-        let layout = cells.layout;
-        if let Some(l) = layout {
+        if let Some(l) = cells.layout {
             for h in 0..l.headings {
-                let run: Vec<(usize, usize)> = points
+                let run: Vec<(usize, usize)> = run_cells
                     .iter()
-                    .map(|p| p.cell)
-                    .filter(|&c| c / (l.hs * l.tp) == h)
-                    .map(|c| ((c % (l.hs * l.tp)) / l.tp, c % l.tp))
+                    .filter(|&&c| c / (l.hs * l.tp) == h)
+                    .map(|&c| ((c % (l.hs * l.tp)) / l.tp, c % l.tp))
                     .collect();
                 for (i, j) in super::sweep::corners(&run) {
-                    out.push(h * l.hs * l.tp + i * l.tp + j);
+                    let c = h * l.hs * l.tp + i * l.tp + j;
+                    out.extend(run_cells.iter().position(|&x| x == c));
                 }
             }
         }
         out
     };
-    let opts = |check: bool| PsdOptions {
-        grid: GridOptions { coverage: project.coverage, ..GridOptions::default() },
-        check_convergence: check,
-        ..PsdOptions::default()
+    let wrap = |n: usize, e: ProjectError| {
+        let m = at(run_cells[n], e.to_string());
+        match e {
+            ProjectError::Input(_) => ProjectError::Input(m),
+            ProjectError::Analysis(_) => ProjectError::Analysis(m),
+        }
     };
-    let per_cell = points
-        .par_iter()
-        .zip(&kernel_of)
-        .map(|(p, &k)| {
-            let (deck, _, mut w) = sea_deck_psd(
-                project,
-                &p.case,
-                &p.spectrum,
-                &vessel,
-                &p.request,
-                std::slice::from_ref(&kernels[k]),
-                p.range,
-            )
-            .map_err(|e| ProjectError::Input(at(p.cell, e.to_string())))?;
-            let engine = PsdEngine::new(basis, &deck, xi, &opts(corner.contains(&p.cell)))
-                .map_err(|e| ProjectError::Analysis(at(p.cell, e.to_string())))?;
-            if let Some(c) = &engine.convergence {
-                if !c.converged {
-                    w.push(format!(
-                        "PSD grid not converged: mode {} changes by {:.2e} on refinement (tolerance {:.0e})",
-                        c.worst_mode, c.max_rel_change, c.tol
-                    ));
-                }
-            }
-            let m = engine
-                .moments_many(&basis.outputs)
-                .map_err(|e| ProjectError::Analysis(at(p.cell, e.to_string())))?;
-            let mean: Vec<f64> = basis.outputs.iter().map(|o| engine.mean(o)).collect();
-            Ok((p.cell, m, mean, w))
-        })
-        .collect::<Result<Vec<_>, ProjectError>>()?;
+    let run = super::seastate::evaluate(
+        project,
+        case,
+        files,
+        &states,
+        basis,
+        xi,
+        super::seastate::Want { corners: &corner, overlap: false },
+        &wrap,
+    )?;
+    let sea_states = run.states.len();
 
     let n_out = basis.outputs.len();
     let mut moments = vec![vec![Moments::default(); cells.len()]; n_out];
     let mut means = vec![vec![0.0; cells.len()]; n_out];
     let mut cell_warnings: Vec<(String, usize)> = Vec::new();
-    for (c, m, mu, w) in &per_cell {
+    for (&c, s) in run_cells.iter().zip(&run.states) {
         for k in 0..n_out {
-            moments[k][*c] = m[k];
-            means[k][*c] = mu[k];
+            moments[k][c] = s.moments[k];
+            means[k][c] = s.mean[k];
         }
-        for x in w {
+        for x in &s.warnings {
             match cell_warnings.iter_mut().find(|(y, _)| y == x) {
                 Some((_, n)) => *n += 1,
                 None => cell_warnings.push((x.clone(), 1)),
@@ -546,7 +476,7 @@ pub fn long_term_stage(
         }
     }
     warnings.extend(cell_warnings.into_iter().map(|(w, n)| {
-        format!("warning: [[long_term]] \"{}\": {w} ({n} of {} sea states)", spec.name, per_cell.len())
+        format!("warning: [[long_term]] \"{}\": {w} ({n} of {} sea states)", spec.name, sea_states)
     }));
 
     let fatigue_specs: Vec<(usize, FatigueSpec, f64)> = spec
@@ -615,8 +545,8 @@ pub fn long_term_stage(
         tp_s: diagram.tp_s,
         peak_model: lt.peak_model,
         max_of: lt.max_of,
-        sea_states: per_cell.len(),
-        deck_kernels: kernels.len(),
+        sea_states,
+        deck_kernels: run.deck_kernels,
         fatigue_ranking,
         warnings,
     })

@@ -771,24 +771,57 @@ pub fn sea_kernel(
     let case_err = |e: &dyn std::fmt::Display| {
         ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
     };
+    let options = DeckOptions::default();
+    let range = wave_range(spectrum, vessel, &options).map_err(|e| case_err(&e))?;
+    let kernel = sea_kernel_on(project, case, vessel, request, range, options.n_wave)?;
+    Ok(((kernel, 1.0), range))
+}
+
+/// The deck kernel of a sea case's request on the wave range `range` with `n` wave nodes (a
+/// range shared by several sea states of one heading: [`super::seastate`]); the request is
+/// checked as [`sea_kernel`] checks it.
+pub fn sea_kernel_on(
+    project: &Project,
+    case: &CaseSpec,
+    vessel: &Vessel,
+    request: &DeckRequest,
+    range: (f64, f64),
+    n: usize,
+) -> Result<DeckKernel, ProjectError> {
+    let case_err = |e: &dyn std::fmt::Display| {
+        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    };
     if !(request.speed_m_s.is_finite() && request.speed_m_s >= 0.0) {
         return Err(case_err(&format!("ship speed must be finite and ≥ 0 (got {})", request.speed_m_s)));
     }
     if !request.heading_rad.is_finite() || request.point_m.iter().any(|p| !p.is_finite()) {
         return Err(case_err(&"heading and deck point must be finite"));
     }
-    let options = DeckOptions::default();
-    let range = wave_range(spectrum, vessel, &options).map_err(|e| case_err(&e))?;
-    let kernel = DeckKernel::new(
-        vessel,
-        request.heading_rad,
-        request.speed_m_s,
-        request.point_m,
-        range,
-        options.n_wave,
-    )
-    .map_err(|e| case_err(&e))?;
-    Ok(((kernel, 1.0), range))
+    DeckKernel::new(vessel, request.heading_rad, request.speed_m_s, request.point_m, range, n)
+        .map_err(|e| case_err(&e))
+}
+
+/// A sea state's warnings that do not depend on the response: the parametric vessel's
+/// validity for the speed, the peak period `tp_s` and the heading.
+pub fn vessel_warnings(vessel: &Vessel, request: &DeckRequest, tp_s: f64) -> Vec<String> {
+    let Vessel::Parametric(v) = vessel else { return Vec::new() };
+    v.validity_warnings(request.speed_m_s)
+        .into_iter()
+        .chain(v.wave_validity_warning(tp_s, request.heading_rad))
+        .map(|w| format!("parametric vessel outside its validity range: {w}"))
+        .collect()
+}
+
+/// The warning for a wave variance fraction below 99 % inside the RAO range.
+pub fn wave_fraction_warning(report_range: (f64, f64), fraction: f64) -> Option<String> {
+    (fraction < 0.99).then(|| {
+        format!(
+            "the vessel's RAO range {:.3}–{:.3} rad/s holds only {:.1} % of the wave variance",
+            report_range.0,
+            report_range.1,
+            100.0 * fraction
+        )
+    })
 }
 
 /// The deck PSD of a sea case on deck kernels built for its request and wave range (shared by
@@ -806,26 +839,11 @@ pub fn sea_deck_psd(
     let case_err = |e: &dyn std::fmt::Display| {
         ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
     };
-    let CaseKind::Sea { sea, heading_deg, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
-    let mut warnings = Vec::new();
-    if let Vessel::Parametric(v) = vessel {
-        warnings.extend(
-            v.validity_warnings(request.speed_m_s)
-                .into_iter()
-                .chain(v.wave_validity_warning(sea.tp, heading_deg.to_radians()))
-                .map(|w| format!("parametric vessel outside its validity range: {w}")),
-        );
-    }
+    let CaseKind::Sea { sea, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
+    let mut warnings = vessel_warnings(vessel, request, sea.tp);
     let (psd, report) = deck_psd_from_kernels(spectrum, kernels, range, request, &DeckOptions::default())
         .map_err(|e| case_err(&e))?;
-    if report.wave_variance_fraction < 0.99 {
-        warnings.push(format!(
-            "the vessel's RAO range {:.3}–{:.3} rad/s holds only {:.1} % of the wave variance",
-            report.omega_wave_range.0,
-            report.omega_wave_range.1,
-            100.0 * report.wave_variance_fraction
-        ));
-    }
+    warnings.extend(wave_fraction_warning(report.omega_wave_range, report.wave_variance_fraction));
     Ok((psd, report, warnings))
 }
 
@@ -1014,6 +1032,28 @@ impl PsdPoint {
     pub const CASE: Self = Self { check_convergence: true, output_overlaps: true };
 }
 
+/// The warnings of coverage = clamp: per direction, the variance `applied` on `grid` against
+/// the excitation table's own `table` variance.
+pub fn clamp_warnings(
+    applied: [f64; 6],
+    table: [f64; 6],
+    grid: &crate::response::grid::FrequencyGrid,
+) -> Vec<String> {
+    (0..6)
+        .filter(|&k| table[k] > 0.0 && applied[k] > table[k] * (1.0 + 1e-3))
+        .map(|k| {
+            format!(
+                "coverage = clamp: direction {} receives {:.2} % more variance than the excitation table \
+                 holds (its end values extended to {:.4}–{:.4} rad/s); the RMS shown is the table's",
+                crate::response::DIRECTIONS[k],
+                100.0 * (applied[k] / table[k] - 1.0),
+                grid.omega[0],
+                grid.omega[grid.len() - 1]
+            )
+        })
+        .collect()
+}
+
 /// The PSD results of every output of `basis` under the deck PSD `deck`: the output reports,
 /// the structure/excitation overlap and warnings (grid convergence).
 pub fn psd_outputs(
@@ -1042,19 +1082,11 @@ pub fn psd_outputs(
     // The reported RMS is the table's integral; coverage = clamp applies more (its end rows
     // extended beyond the table): say how much, per direction.
     let applied = engine.applied_covariance();
-    for k in 0..6 {
-        let table = deck.variance(k);
-        if table > 0.0 && applied[k][k] > table * (1.0 + 1e-3) {
-            warnings.push(format!(
-                "coverage = clamp: direction {} receives {:.2} % more variance than the excitation table \
-                 holds (its end values extended to {:.4}–{:.4} rad/s); the RMS shown is the table's",
-                crate::response::DIRECTIONS[k],
-                100.0 * (applied[k][k] / table - 1.0),
-                engine.grid.omega[0],
-                engine.grid.omega[engine.grid.len() - 1]
-            ));
-        }
-    }
+    warnings.extend(clamp_warnings(
+        std::array::from_fn(|k| applied[k][k]),
+        std::array::from_fn(|k| deck.variance(k)),
+        &engine.grid,
+    ));
     let total = overlap::structure_overlap(basis, xi, deck, None)?.total_percent;
     let overlaps = if what.output_overlaps {
         let grid = overlap::overlap_grid(basis, xi, deck)?;

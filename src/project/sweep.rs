@@ -3,25 +3,25 @@
 //! and spectrum family, on the modal basis and damping of the run.
 //!
 //! Each point is the case itself with the swept values put in (Hs and Tp, or Tp and the
-//! heading) and gives the numbers the same sea state gives as a `[[case]]`, bit for bit (tested
-//! to 1e-12): the same spectrum, deck PSD and PSD engine functions in the same order. What a
-//! point does not redo:
+//! heading), evaluated by the sea-state evaluator shared with the long-term stage
+//! ([`super::seastate`]): one wave range, deck kernel, encounter table, integration grid and
+//! set of moment weights per heading, each point's moments one dot product of its spectrum
+//! with the weights. The numbers are those of the same sea state run as a `[[case]]` within
+//! the engine's grid-convergence tolerance (the shared table is a second discretisation of
+//! the same integrals, at least as fine; tested to 1e-3, measured ≤ 2.3e-5). What a point
+//! does not redo:
 //! - **the vessel** (an RAO table is parsed once);
-//! - **the deck-motion kernel** (the vessel's RAOs at the crane position on the wave grid, for
-//!   one heading and speed): built once per distinct heading and wave range and shared. The
-//!   range is the spectrum's support cut to the RAO range, which for the parametric families
-//!   depends on Tp only, so an Hs × Tp sweep builds one kernel per Tp and a scatter diagram
-//!   one per Tp column;
-//! - **the per-output overlaps** (a sweep reports the structure's overlap only);
+//! - **the deck-motion kernel, table, grid and weights**: one per heading;
+//! - **the per-output overlaps** (a sweep reports the structure's overlap only, on the
+//!   point's deck PSD on the shared table);
 //! - **the grid-convergence check** except at the sweep's corner sea states. Why that
-//!   suffices: the integration grid is the deck table's nodes, a background and one peak
+//!   suffices: the integration grid is the shared table's rows, a background and one peak
 //!   cluster per mode. The clusters depend on the modes and damping only, the same at every
-//!   point, and the deck table always spans the point's own spectrum (0.3–20 ωp on 2,000
-//!   encounter-frequency points), so it resolves every point's spectrum with the same
-//!   relative resolution. What changes over a sweep is where the spectrum sits relative to the
+//!   point, and the table spans every point's own range at least as finely as the point's
+//!   own run would. What changes over a sweep is where the spectrum sits relative to the
 //!   modes, and that is most extreme at the corners (shortest and longest Tp, lowest and
-//!   highest Hs or heading); a corner that does not converge warns as a case does. The check
-//!   never changes a value, only whether the warning is given.
+//!   highest Hs or heading); a corner that does not converge on the shared grid warns as a
+//!   case does. The check never changes a value, only whether the warning is given.
 //!
 //! A JONSWAP case's explicit `gamma` is kept at every point; without one each point takes the
 //! default γ(Hs, Tp). Points run in parallel (rayon).
@@ -34,17 +34,15 @@
 
 use std::path::PathBuf;
 
-use rayon::prelude::*;
 use serde::Serialize;
 
 use super::ProjectError;
 use super::file::{CaseKind, CaseSpec, Project, SweepGrid, SweepSpec};
-use super::pipeline::{
-    OutputReport, PsdPoint, case_vessel, psd_outputs, sea_deck_psd, sea_kernel, sea_request, sea_spectrum,
-};
-use crate::excitation::deck::{DeckOptions, wave_range};
 use crate::excitation::sea_state::ScatterDiagram;
 use crate::modal::ModalBasis;
+use crate::response::Stat;
+use crate::response::extremes::{MaxOf, davenport};
+use crate::response::stats::SpectralStats;
 
 /// One axis of a sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -91,8 +89,8 @@ pub struct SweepResult {
     pub probability: Option<Vec<Vec<f64>>>,
     /// Sea states run.
     pub points: usize,
-    /// Deck-motion kernels built: one per distinct heading and wave range, shared by its
-    /// points (an Hs × Tp sweep builds one per Tp).
+    /// Deck-motion kernels built: one per heading, shared by its points (an Hs × Tp sweep
+    /// builds one).
     pub deck_kernels: usize,
     /// Sea states at which the PSD grid convergence was checked (the corners).
     pub convergence_checks: usize,
@@ -123,20 +121,11 @@ pub(super) fn owner(project: &Project, component: &str) -> Option<usize> {
         .map(|(i, _)| i)
 }
 
-/// One sea state of a sweep, before its deck PSD.
-struct Point {
-    i: usize,
-    j: usize,
-    case: CaseSpec,
-    spectrum: crate::excitation::wave::WaveSpectrum,
-    request: crate::excitation::deck::DeckRequest,
-    range: (f64, f64),
-}
-
 /// What a sweep keeps of one sea state.
 struct PointResult {
-    overlap_percent: crate::response::Stat,
-    outputs: Vec<OutputReport>,
+    overlap_percent: Stat,
+    /// Davenport expected maximum of |y| per basis output.
+    expected_max: Vec<Option<f64>>,
     warnings: Vec<String>,
 }
 
@@ -212,25 +201,12 @@ pub fn sweep_stage(
         .filter(|&(i, j)| probability.as_ref().is_none_or(|p| p[i][j] > 0.0))
         .collect();
     let point_case = |i: usize, j: usize| -> CaseSpec {
-        let mut c = case.clone();
-        if let CaseKind::Sea { sea, heading_deg, .. } = &mut c.kind {
-            let (r, k) = (rows.values[i], columns.values[j]);
-            if kind == "tp_heading" {
-                sea.tp = r;
-                *heading_deg = k;
-            } else {
-                sea.hs = r;
-                sea.tp = k;
-            }
-        }
-        c
+        let (r, k) = (rows.values[i], columns.values[j]);
+        let (hs, tp, h) = if kind == "tp_heading" { (sea.hs, r, k) } else { (r, k, *heading_deg) };
+        super::seastate::state_case(case, hs, tp, h)
     };
-    // The vessel once; each point's spectrum, request and wave range; one deck kernel per
-    // distinct (heading, wave range): the kernel samples the vessel's RAOs at the deck point
-    // for one heading and speed on the wave grid of the range, which depends on the sea state
-    // only through the spectrum's support (Tp for the parametric families). A point's deck
-    // PSD on the shared kernel is bit for bit the one of its own run (same operations).
-    let at = |i: usize, j: usize, e: ProjectError| {
+    let at = |n: usize, e: ProjectError| {
+        let (i, j) = cells[n];
         let msg = format!(
             "{head}: sea state {} = {}, {} = {}: {e}",
             rows.name, rows.values[i], columns.name, columns.values[j]
@@ -240,78 +216,45 @@ pub fn sweep_stage(
             ProjectError::Analysis(_) => ProjectError::Analysis(msg),
         }
     };
-    let vessel = case_vessel(project, case, files)?;
-    let points = cells
-        .iter()
-        .map(|&(i, j)| {
-            let c = point_case(i, j);
-            let CaseKind::Sea { sea, .. } = &c.kind else { unreachable!("a sea case, checked above") };
-            let spectrum = sea_spectrum(sea).map_err(|e| {
-                at(i, j, ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(c.loc), c.name)))
-            })?;
-            let request =
-                sea_request(&c).ok_or_else(|| at(i, j, ProjectError::Input("not a sea case".into())))?;
-            let range = wave_range(&spectrum, &vessel, &DeckOptions::default()).map_err(|e| {
-                at(i, j, ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(c.loc), c.name)))
-            })?;
-            Ok(Point { i, j, case: c, spectrum, request, range })
-        })
-        .collect::<Result<Vec<_>, ProjectError>>()?;
-    let mut kernel_of: Vec<usize> = Vec::with_capacity(points.len());
-    let mut firsts: Vec<usize> = Vec::new();
-    for (n, p) in points.iter().enumerate() {
-        let same = |q: &Point| {
-            q.request.heading_rad.to_bits() == p.request.heading_rad.to_bits()
-                && q.range.0.to_bits() == p.range.0.to_bits()
-                && q.range.1.to_bits() == p.range.1.to_bits()
-        };
-        if let Some(k) = firsts.iter().position(|&f| same(&points[f])) {
-            kernel_of.push(k);
-        } else {
-            kernel_of.push(firsts.len());
-            firsts.push(n);
-        }
-    }
-    let kernels = firsts
-        .par_iter()
-        .map(|&f| {
-            let p = &points[f];
-            sea_kernel(project, &p.case, &p.spectrum, &vessel, &p.request)
-                .map(|(k, _)| k)
-                .map_err(|e| at(p.i, p.j, e))
-        })
-        .collect::<Result<Vec<_>, ProjectError>>()?;
+    let states: Vec<CaseSpec> = cells.iter().map(|&(i, j)| point_case(i, j)).collect();
     // The grid-convergence check runs at the sweep's corner sea states only (see the module
     // docs for why that suffices).
     let corner = corners(&cells);
+    let corner_index: Vec<usize> = corner.iter().filter_map(|c| cells.iter().position(|x| x == c)).collect();
     let duration_s = match &case.kind {
         CaseKind::Sea { duration_h, .. } => duration_h * 3600.0,
         _ => 0.0,
     };
-    let results = points
-        .par_iter()
-        .zip(&kernel_of)
-        .map(|(p, &k)| {
-            let (deck, _, mut warnings) = sea_deck_psd(
-                project,
-                &p.case,
-                &p.spectrum,
-                &vessel,
-                &p.request,
-                std::slice::from_ref(&kernels[k]),
-                p.range,
-            )
-            .map_err(|e| at(p.i, p.j, e))?;
-            let what = PsdPoint { check_convergence: corner.contains(&(p.i, p.j)), output_overlaps: false };
-            let (outputs, overlap, w) =
-                psd_outputs(project, basis, xi, &deck, duration_s, what).map_err(|e| {
-                    at(p.i, p.j, ProjectError::Analysis(format!("case \"{}\": {e}", p.case.name)))
-                })?;
-            warnings.extend(w);
-            Ok(((p.i, p.j), PointResult { overlap_percent: overlap, outputs, warnings }))
+    let run = super::seastate::evaluate(
+        project,
+        case,
+        files,
+        &states,
+        basis,
+        xi,
+        super::seastate::Want { corners: &corner_index, overlap: true },
+        &at,
+    )?;
+    let results: Vec<((usize, usize), PointResult)> = cells
+        .iter()
+        .zip(run.states)
+        .map(|(&c, st)| {
+            let expected_max = st
+                .moments
+                .iter()
+                .zip(&st.mean)
+                .map(|(m, &mean)| {
+                    let s = SpectralStats::from_moments(m);
+                    davenport(mean, s.rms, &s.nu0_hz, Some(&s.vanmarcke_delta), duration_s, MaxOf::AbsY)
+                        .expected_max
+                        .value()
+                })
+                .collect();
+            let overlap = st.overlap_percent.unwrap_or_else(|| Stat::na("not computed"));
+            (c, PointResult { overlap_percent: overlap, expected_max, warnings: st.warnings })
         })
-        .collect::<Result<Vec<_>, ProjectError>>()?;
-    let kernels_built = kernels.len();
+        .collect();
+    let kernels_built = run.deck_kernels;
 
     let empty = || vec![vec![None; nc]; nr];
     let mut overlap = empty();
@@ -321,22 +264,22 @@ pub fn sweep_stage(
     let mut warnings: Vec<(String, usize)> = Vec::new();
     for ((i, j), r) in &results {
         overlap[*i][*j] = r.overlap_percent.value();
-        for (k, o) in r.outputs.iter().enumerate() {
+        for (k, (o, &v)) in basis.outputs.iter().zip(&r.expected_max).enumerate() {
+            let unit = o.quantity.unit();
             if components.len() <= k {
                 components.push(SweepMatrix {
                     name: o.name.clone(),
-                    unit: o.unit.to_string(),
+                    unit: unit.to_string(),
                     values: empty(),
                 });
             }
-            let v = o.davenport.expected_max.value();
             components[k].values[*i][*j] = v;
             let Some(n) = owner(project, &o.name) else { continue };
-            let w = if let Some(p) = worst.iter().position(|(m, w)| *m == n && w.unit == o.unit) {
+            let w = if let Some(p) = worst.iter().position(|(m, w)| *m == n && w.unit == unit) {
                 &mut worst[p].1
             } else {
                 let name = project.outputs[n].name.clone();
-                worst.push((n, SweepMatrix { name, unit: o.unit.to_string(), values: empty() }));
+                worst.push((n, SweepMatrix { name, unit: unit.to_string(), values: empty() }));
                 &mut worst.last_mut().expect("just pushed").1
             };
             if let Some(v) = v {

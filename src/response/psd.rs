@@ -25,6 +25,9 @@
 //! complex. We use the ordering consistent with §2 (checked in the tests against |Σ T_a A_a|²).
 
 mod outputs;
+pub mod weights;
+
+pub use outputs::mean_response;
 
 use super::frf::{h, i_omega_pow};
 use super::grid::{
@@ -208,6 +211,78 @@ fn needed_orders(outputs: &[OutputCoefficients]) -> [bool; MAX_ORDER + 1] {
     need
 }
 
+/// The largest relative change of Λ₀[ρ,ρ] and Λ₂[ρ,ρ] over the excited modes between a grid
+/// (`coarse`) and its refinement (`fine`), against `tol`.
+fn convergence_report(
+    coarse: &[Vec<f64>; 2],
+    fine: &[Vec<f64>; 2],
+    exc_modes: &[bool],
+    tol: f64,
+) -> ConvergenceReport {
+    let (mut worst, mut worst_mode) = (0.0_f64, 0);
+    for (a, b) in coarse.iter().zip(fine) {
+        for (r, (&x, &y)) in a.iter().zip(b).enumerate() {
+            if exc_modes[r] && y > 0.0 {
+                let c = ((x - y) / y).abs();
+                if c > worst {
+                    worst = c;
+                    worst_mode = r + 1;
+                }
+            }
+        }
+    }
+    ConvergenceReport { max_rel_change: worst, worst_mode, converged: worst <= tol, tol }
+}
+
+/// The checks of [`PsdEngine::new`] (basis, deck table, damping, rigid-body modes, coverage)
+/// and the integration grid it builds for them, with the per-mode coverage. The grid depends
+/// on the deck only through its frequencies and its excited directions: deck PSDs on the same
+/// table share it ([`weights`]).
+pub fn integration_grid(
+    basis: &ModalBasis,
+    deck: &DeckPsd,
+    xi: &[f64],
+    opts: &GridOptions,
+) -> Result<(FrequencyGrid, Vec<ModeCoverage>), ResponseError> {
+    check_basis(basis)?;
+    check_deck(deck)?;
+    if xi.len() != basis.len() {
+        return Err(ResponseError::Damping(format!("{} damping ratios for {} modes", xi.len(), basis.len())));
+    }
+    if let Some((i, x)) = xi.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x > 0.0 && **x < 1.0)) {
+        return Err(ResponseError::Damping(format!("mode {}: damping ratio {x} is not in (0, 1)", i + 1)));
+    }
+    let dirs = excited_directions(deck);
+    check_rigid_body(basis, &dirs)?;
+    let exc_modes = excited_modes(basis, &dirs);
+    let coverage = coverage_report(&basis.omega, &exc_modes, &deck.omega);
+    if opts.coverage == CoveragePolicy::Error {
+        coverage_error(&coverage, &deck.omega)?;
+    }
+    let range = integration_range(&basis.omega, &exc_modes, &deck.omega, opts.coverage);
+    let grid = build_grid(&basis.omega, xi, &deck.omega, range, opts)?;
+    Ok((grid, coverage))
+}
+
+/// The grid-convergence check of [`PsdEngine::new`] for `deck` on `grid` (the grid
+/// [`integration_grid`] gives for a table of the same frequencies), without the engine:
+/// Λ₀[ρ,ρ] and Λ₂[ρ,ρ] on the grid and on its refinement, O(n V) each. The diagonals equal
+/// the engine's to rounding (test `convergence_check_diagonals_equal_the_full_engine`), so
+/// the report is the engine's.
+pub fn grid_convergence(
+    basis: &ModalBasis,
+    deck: &DeckPsd,
+    xi: &[f64],
+    grid: &FrequencyGrid,
+    opts: &PsdOptions,
+) -> Result<ConvergenceReport, ResponseError> {
+    let policy = opts.grid.coverage;
+    let coarse = modal_variance_diagonals(basis, deck, xi, grid, policy)?;
+    let fine = modal_variance_diagonals(basis, deck, xi, &grid.refined(), policy)?;
+    let exc_modes = excited_modes(basis, &excited_directions(deck));
+    Ok(convergence_report(&coarse, &fine, &exc_modes, opts.convergence_tol))
+}
+
 impl PsdEngine {
     /// Builds the grid, checks coverage and computes every moment matrix.
     pub fn new(
@@ -216,57 +291,21 @@ impl PsdEngine {
         xi: &[f64],
         opts: &PsdOptions,
     ) -> Result<Self, ResponseError> {
-        check_basis(basis)?;
-        check_deck(deck)?;
-        if xi.len() != basis.len() {
-            return Err(ResponseError::Damping(format!(
-                "{} damping ratios for {} modes",
-                xi.len(),
-                basis.len()
-            )));
-        }
-        if let Some((i, x)) = xi.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x > 0.0 && **x < 1.0))
-        {
-            return Err(ResponseError::Damping(format!(
-                "mode {}: damping ratio {x} is not in (0, 1)",
-                i + 1
-            )));
-        }
-        let dirs = excited_directions(deck);
-        check_rigid_body(basis, &dirs)?;
-        let exc_modes = excited_modes(basis, &dirs);
-        let coverage = coverage_report(&basis.omega, &exc_modes, &deck.omega);
-        if opts.grid.coverage == CoveragePolicy::Error {
-            coverage_error(&coverage, &deck.omega)?;
-        }
-        let range = integration_range(&basis.omega, &exc_modes, &deck.omega, opts.grid.coverage);
-        let grid = build_grid(&basis.omega, xi, &deck.omega, range, &opts.grid)?;
+        let (grid, coverage) = integration_grid(basis, deck, xi, &opts.grid)?;
         let mut engine = Self::on_grid(basis, deck, xi, grid, opts.grid.coverage, coverage)?;
         if opts.check_convergence {
             // The check compares only the diagonals Λ₀[ρ,ρ] and Λ₂[ρ,ρ]: compute just those
             // on the refined grid (O(n V) instead of the full engine's O(n V²) per order).
             let fine = modal_variance_diagonals(basis, deck, xi, &engine.grid.refined(), opts.grid.coverage)?;
-            let (mut worst, mut worst_mode) = (0.0_f64, 0);
             let v = basis.len();
-            for (p, b) in [(0, &fine[0]), (2, &fine[1])] {
-                let Some(a) = &engine.ints.lambda[p] else { continue };
-                for r in 0..v {
-                    let (x, y) = (a[r * v + r], b[r]);
-                    if exc_modes[r] && y > 0.0 {
-                        let c = ((x - y) / y).abs();
-                        if c > worst {
-                            worst = c;
-                            worst_mode = r + 1;
-                        }
-                    }
-                }
-            }
-            engine.convergence = Some(ConvergenceReport {
-                max_rel_change: worst,
-                worst_mode,
-                converged: worst <= opts.convergence_tol,
-                tol: opts.convergence_tol,
-            });
+            let diag = |p: usize| -> Vec<f64> {
+                engine.ints.lambda[p]
+                    .as_ref()
+                    .map_or_else(Vec::new, |a| (0..v).map(|r| a[r * v + r]).collect())
+            };
+            let coarse = [diag(0), diag(2)];
+            let exc_modes = excited_modes(basis, &excited_directions(deck));
+            engine.convergence = Some(convergence_report(&coarse, &fine, &exc_modes, opts.convergence_tol));
         }
         Ok(engine)
     }

@@ -17,5 +17,6 @@ mod project_section_forces;
 mod project_shell_stress;
 mod project_sweep;
 mod sample_projects;
+mod sea_state;
 mod tui;
 mod watch;

@@ -161,10 +161,14 @@ fn a_one_cell_scatter_gives_the_short_term_statistics_exactly() {
         // One cell: the long-term distribution is the cell's short-term one (Rice, |y|).
         let d = PeakDistribution::new(&m, engine.mean(c), PeakModel::Rice, MaxOf::AbsY).expect("peaks");
         for &[x, q] in &o.exceedance {
-            // (`exceedance_density` is the one-pass form the long-term sums use; `exceedance`
-            // divides by σ where it multiplies by 1/σ, ≈ 1 ulp apart.)
-            assert_eq!(q, d.exceedance_density(x).0, "{}: P(peak > {x})", o.name);
-            assert!((q - d.exceedance(x)).abs() <= 1e-14, "{}: P(peak > {x})", o.name);
+            // The stage's moments are the engine's to rounding (its moment weights: the same
+            // terms in another association, `deckspec::project::seastate`; 1e-10 in
+            // tests/app/sea_state.rs), which the exceedance amplifies by (x/σ)² at most ≈ 50
+            // here: 1e-9 relative. (`exceedance_density` is the one-pass form the long-term
+            // sums use; `exceedance` divides by σ where it multiplies by 1/σ.)
+            let (a, b) = (d.exceedance_density(x).0, d.exceedance(x));
+            assert!((q - a).abs() <= 1e-9 * a, "{}: P(peak > {x}) = {q} vs {a}", o.name);
+            assert!((q - b).abs() <= 1e-9 * b + 1e-14, "{}: P(peak > {x}) = {q} vs {b}", o.name);
         }
         // Return values: exceeded once among the peaks of the return period at sea. The
         // root's tolerance is Newton's stopping rule (1e-12 relative in x, ≈ 1e-10 in P).
@@ -181,7 +185,8 @@ fn a_one_cell_scatter_gives_the_short_term_statistics_exactly() {
     assert_eq!(root.len(), 9);
     // Narrow band on the one-slope free-corrosion D curve (m = 3, log ā = 11.687, Δσ in MPa):
     // D = T ν₀⁺ (2√2 σ_hs)^m Γ(1 + m/2) / ā with σ_hs = SCF σ in MPa (Miles 1954). Γ(2.5) =
-    // 3√π/4. Tolerance 1e-12: the same closed form, different order of operations.
+    // 3√π/4. Tolerance 1e-10: the same closed form, different order of operations, on
+    // moments equal to the engine's to rounding (D ∝ λ₀ λ₂^½: a few times their 1e-12).
     let t = 20.0 * SECONDS_PER_YEAR;
     let mut worst: f64 = 0.0;
     for o in &root {
@@ -194,7 +199,7 @@ fn a_one_cell_scatter_gives_the_short_term_statistics_exactly() {
         let nu0 = (m.m2 / m.m0).sqrt() / (2.0 * PI);
         let want = t * nu0 * (2.0 * 2f64.sqrt() * sigma).powi(3) * (0.75 * PI.sqrt()) / 10f64.powf(11.687);
         assert!(
-            (f.methods.narrow_band - want).abs() <= 1e-12 * want,
+            (f.methods.narrow_band - want).abs() <= 1e-10 * want,
             "{}: {} vs {want}",
             o.name,
             f.methods.narrow_band
@@ -230,9 +235,8 @@ sn_curve = "F"
     p.disk_cache = false;
     let r = p.run(&load(&dir).expect("project loads"), None).expect("run");
     let lt = &r.long_term[0];
-    // 2 headings × 3 Hs × 3 Tp; the 2 × 2 empty cells are not run; kernels: per heading
-    // and Tp column (the JONSWAP support depends on Tp only).
-    assert_eq!((lt.report.cells, lt.sea_states, lt.deck_kernels), (18, 14, 6));
+    // 2 headings × 3 Hs × 3 Tp; the 2 × 2 empty cells are not run; one kernel per heading.
+    assert_eq!((lt.report.cells, lt.sea_states, lt.deck_kernels), (18, 14, 2));
     let j = serde_json::to_value(&r).expect("json");
     let set = &j["long_term"][0];
     let keys = |v: &serde_json::Value| -> Vec<String> {

@@ -33,10 +33,37 @@ fn case<'a>(r: &'a RunResult, name: &str) -> &'a deckspec::project::pipeline::Ca
     r.cases.iter().find(|c| c.name == name).map(AsRef::as_ref).expect("case in the run")
 }
 
-/// Relative agreement to round-off: the point and the case go through the same stage
-/// functions on the same basis; only the order of parallel sums may differ.
+/// Agreement of a sweep point with its sea state run as a case. The point runs on its
+/// heading's shared wave grid and encounter table (`deckspec::project::seastate`: the union of
+/// the points' wave ranges, at least as fine as each point's own grid), the case on its own
+/// range: two discretisations of the same integrals. Tolerance 1e-3 relative: the engine's
+/// grid-convergence tolerance (`PsdOptions::convergence_tol`), within which it takes a grid
+/// as converged. Measured here: at most 2.3e-5 (the overlap), the expected maxima 1.1e-8.
 fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
+    let rel = (a - b).abs() / a.abs().max(b.abs());
+    rel <= 1e-3
+}
+
+/// Both applicable and close, or both not; a statistic applicable on one side only, or not
+/// close, only where it is zero to rounding: below 1e-10 of `scale`, the largest value of the
+/// outputs of its unit. A surge in beam seas (cos 90° ≈ 6e-17) gives σ ≈ 1e-16 of the sway,
+/// which one side rounds to a non-positive λ₀ (not applicable) and the other keeps.
+fn both_or_negligible(name: &str, a: Option<f64>, b: Option<f64>, scale: f64) {
+    let tiny = |v: f64| v.abs() < 1e-10 * scale;
+    match (a, b) {
+        (Some(v), Some(w)) => assert!(close(v, w) || (tiny(v) && tiny(w)), "{name}: {v} vs {w}"),
+        (None, None) => {}
+        (Some(v), None) | (None, Some(v)) => assert!(tiny(v), "{name}: {a:?} vs {b:?}"),
+    }
+}
+
+/// The largest expected maximum of the case's outputs in `unit`.
+fn unit_scale(c: &deckspec::project::pipeline::CaseResult, unit: &str) -> f64 {
+    c.outputs
+        .iter()
+        .filter(|o| o.unit == unit)
+        .filter_map(|o| o.davenport.expected_max.value())
+        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -79,11 +106,12 @@ heading_deg = [60, 90]
         for (m, o) in s.expected_max.iter().zip(&c.outputs) {
             assert_eq!(m.name, o.name);
             // Both applicable or both not (e.g. surge at the mast top in a beam sea: σ = 0).
-            match (m.values[i][j], o.davenport.expected_max.value()) {
-                (Some(v), Some(w)) => assert!(close(v, w), "{}: {v} vs {w}", m.name),
-                (None, None) => {}
-                (a, b) => panic!("{}: sweep {a:?}, case {b:?}", m.name),
-            }
+            both_or_negligible(
+                &m.name,
+                m.values[i][j],
+                o.davenport.expected_max.value(),
+                unit_scale(c, o.unit),
+            );
         }
         // Worst per [[output]] and unit: the largest of its components of that unit.
         let names: Vec<(&str, &str)> =
@@ -99,7 +127,7 @@ heading_deg = [60, 90]
                 .filter(|o| o.name.starts_with(&format!("{} ", w.name)) && o.unit == w.unit)
                 .filter_map(|o| o.davenport.expected_max.value())
                 .fold(f64::NEG_INFINITY, f64::max);
-            assert_eq!(w.values[i][j], Some(want), "{}", w.name);
+            assert!(close(w.values[i][j].expect("worst"), want), "{}", w.name);
         }
     };
     check(s, 1, 1, design);
@@ -261,9 +289,9 @@ fn bad_sweeps_are_errors_with_positions() {
 }
 
 /// Every point of an Hs × Tp sweep against the same sea state run directly as a `[[case]]`
-/// (its own deck kernel, convergence check and output overlaps): the shared kernels (one per
-/// Tp) and the skipped per-point work change no number. Tolerance 1e-12 relative: the same
-/// operations in the same order; only parallel sums may associate differently.
+/// (its own deck kernel, convergence check and output overlaps): the shared kernel, table and
+/// moment weights (one per heading) change the numbers by less than the tolerance of
+/// [`close`].
 #[test]
 fn every_sweep_point_equals_its_direct_run() {
     let hs = [2.0, 5.0];
@@ -277,7 +305,7 @@ fn every_sweep_point_equals_its_direct_run() {
     let r = p.run(&load(&dir).expect("loads"), Some("design sea, beam")).expect("run");
     let s = &r.sweeps[0];
     assert_eq!(s.points, 6);
-    assert_eq!(s.deck_kernels, 3, "one deck kernel per Tp");
+    assert_eq!(s.deck_kernels, 1, "one deck kernel per heading");
     assert_eq!(s.convergence_checks, 4, "the four corners");
     for (i, h) in hs.iter().enumerate() {
         for (j, t) in tp.iter().enumerate() {
@@ -293,15 +321,16 @@ fn every_sweep_point_equals_its_direct_run() {
             let ov = s.overlap_percent[i][j].expect("overlap");
             assert!(close(ov, c.overlap_percent.value().expect("overlap")), "Hs {h} Tp {t}: overlap {ov}");
             for (m, o) in s.expected_max.iter().zip(&c.outputs) {
-                match (m.values[i][j], o.davenport.expected_max.value()) {
-                    (Some(v), Some(w)) => assert!(close(v, w), "Hs {h} Tp {t} {}: {v} vs {w}", m.name),
-                    (None, None) => {}
-                    (a, b) => panic!("Hs {h} Tp {t} {}: sweep {a:?}, direct {b:?}", m.name),
-                }
+                both_or_negligible(
+                    &format!("Hs {h} Tp {t} {}", m.name),
+                    m.values[i][j],
+                    o.davenport.expected_max.value(),
+                    unit_scale(c, o.unit),
+                );
             }
         }
     }
-    // A Tp × heading sweep shares nothing across headings: one kernel per cell.
+    // A Tp × heading sweep shares one kernel per heading.
     std::fs::write(
         dir.join("project.toml"),
         format!("{base}\n[[sweep]]\nname = \"th\"\ncase = \"design sea, beam\"\ntp = [7.0, 9.0]\nheading_deg = [60, 90]\n"),
@@ -309,5 +338,5 @@ fn every_sweep_point_equals_its_direct_run() {
     .expect("write");
     let r = p.run(&load(&dir).expect("loads"), Some("design sea, beam")).expect("run");
     let th = r.sweeps.iter().find(|s| s.name == "th").expect("th sweep");
-    assert_eq!((th.points, th.deck_kernels), (4, 4));
+    assert_eq!((th.points, th.deck_kernels), (4, 2));
 }

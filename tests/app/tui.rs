@@ -493,11 +493,12 @@ fn sweep_cells_are_the_runs_values() {
     assert_eq!((v.rows.label, v.rows.unit, v.columns.label, v.columns.unit), ("Hs", "m", "Tp", "s"));
     assert_eq!(v.columns.values, vec![5.0, 7.0, 9.0, 11.0, 13.0]);
     assert_eq!(v.design.index, Some([1, 2]));
-    // The design cell is the case itself run again through the same stages: its overlap is
-    // the case's own to round-off (same operations in the same order; 1e-9 relative).
+    // The design cell is the case's sea state on the sweep's shared wave grid and encounter
+    // table (`deckspec::project::seastate`), the case on its own: the same overlap within the
+    // engine's grid-convergence tolerance, 1e-3 relative (measured 1.0e-5).
     let case = f.cases[0].overlap_percent.value().expect("case overlap");
     let cell = v.layers[0].at([1, 2]).expect("design cell");
-    assert!((cell - case).abs() <= 1e-9 * case.abs(), "{cell} vs {case}");
+    assert!((cell - case).abs() <= 1e-3 * case.abs(), "{cell} vs {case}");
     // Overlap first, then the worst expected maximum of each [[output]] and unit.
     let names: Vec<&str> = v.layers.iter().map(|l| l.name.as_str()).collect();
     assert_eq!(&names[..3], ["overlap", "E[max] lamp displacement", "E[max] lamp acceleration"]);

@@ -29,6 +29,7 @@ mod inp_spellings;
 mod longterm_fatigue;
 mod model_faults;
 mod modes_trust;
+mod moment_weights;
 mod nastran_equivalence;
 mod nastran_fuzz;
 mod nastran_reader;

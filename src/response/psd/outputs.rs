@@ -173,15 +173,7 @@ impl PsdEngine {
     /// Mean response E[y] (P 29): Σ_ρ c_ρ E[x_ρ⁽ⁿ⁾] + d·E[ü_b] with E[x_ρ] = −Σ_k Γ_ρk E[ü_b,k]/ω_ρ²
     /// (E[ẍ_ρ] = 0).
     pub fn mean(&self, o: &OutputCoefficients) -> f64 {
-        let mut y: f64 = (0..6).map(|k| o.direct[k] * self.mean_exc[k]).sum();
-        if o.derivative == 0 {
-            for (rho, &c) in o.modal.iter().enumerate() {
-                let g = &self.participation[rho];
-                let f: f64 = (0..6).map(|k| g[k] * self.mean_exc[k]).sum();
-                y -= c * f / self.omega_modes[rho].powi(2);
-            }
-        }
-        y
+        mean_response(&self.omega_modes, &self.participation, &self.mean_exc, o)
     }
 
     /// Response PSD S_y(ω) at the grid nodes (one-sided, per rad/s): Σ_k |Σ_a T_ya L_ak|².
@@ -247,4 +239,24 @@ impl PsdEngine {
         };
         var.max(0.0).sqrt()
     }
+}
+
+/// Mean response E[y] of [`PsdEngine::mean`] for modes `omega_modes` (rad/s) with
+/// participation factors `participation` under the mean base acceleration `mean_exc`: it
+/// does not depend on the spectrum.
+pub fn mean_response(
+    omega_modes: &[f64],
+    participation: &[[f64; 6]],
+    mean_exc: &[f64; 6],
+    o: &OutputCoefficients,
+) -> f64 {
+    let mut y: f64 = (0..6).map(|k| o.direct[k] * mean_exc[k]).sum();
+    if o.derivative == 0 {
+        for (rho, &c) in o.modal.iter().enumerate() {
+            let g = &participation[rho];
+            let f: f64 = (0..6).map(|k| g[k] * mean_exc[k]).sum();
+            y -= c * f / omega_modes[rho].powi(2);
+        }
+    }
+    y
 }
