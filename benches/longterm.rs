@@ -5,8 +5,9 @@
 //! state (Λ matrices for 30 modes + 50 outputs' moments), which the pipeline pays per cell.
 //! Prints the timings; the issue's target for the whole long-term run with warm modes is
 //! ≤ 2 s. Last, the project stage itself: the b570 sample crane (30 modes) with a
-//! 20 Hs × 10 Tp scatter at 8 headings (1,600 sea states), its modes solved once, then
-//! re-evaluated after a damping edit (warm modes: what a live edit costs).
+//! 20 Hs × 10 Tp scatter at 8 headings (1,600 sea states) and 55 outputs (the sample's 28
+//! components and three more shells' nine stresses, 36 with fatigue), its modes solved once,
+//! then re-evaluated after a damping edit (warm modes: what a live edit costs).
 
 use deckspec::excitation::base::{DeckPsd, Interpolation};
 use deckspec::modal::{ModalBasis, OutputCoefficients, Quantity};
@@ -240,6 +241,19 @@ fn project_stage() {
     std::fs::write(&file, csv + "\n").expect("write scatter");
     project.long_terms[0].scatter = file;
     project.long_terms[0].headings = HeadingDistribution::uniform((0..8).map(|k| 45.0 * k as f64).collect());
+    // 50 outputs and more: three more pedestal shells' stresses (9 components each) beside the
+    // sample's 28 components, each with the sample's fatigue request.
+    let weld = project.outputs.iter().find(|o| o.name == "pedestal weld").expect("the weld output").clone();
+    let request = project.long_terms[0].fatigue[0].clone();
+    for e in [19, 20, 21] {
+        let mut o = weld.clone();
+        o.name = format!("pedestal shell {e}");
+        o.target = deckspec::project::file::OutputTarget::Element(e);
+        let mut f = request.clone();
+        f.output = o.name.clone();
+        project.outputs.push(o);
+        project.long_terms[0].fatigue.push(f);
+    }
     let r = p.run(&project, None).expect("1,600 sea states");
     let first = r.timings.long_term_s;
     project.damping = Damping::Constant(0.03);
@@ -248,10 +262,11 @@ fn project_stage() {
     assert_eq!(p.counters.modes_solved, solved, "warm modes");
     let lt = &r.long_term[0];
     println!(
-        "b570, 20 × 10 scatter × 8 headings: {} cells, {} outputs, {} deck kernels: {:.2} s; after a damping \
-         edit (warm modes, kernels rebuilt) {:.2} s; {} rayon threads",
+        "b570, 20 × 10 scatter × 8 headings: {} cells, {} outputs ({} with fatigue), {} deck kernels: {:.2} s; \
+         after a damping edit (warm modes, kernels rebuilt) {:.2} s; {} rayon threads",
         lt.sea_states,
         lt.report.outputs.len(),
+        lt.report.outputs.iter().filter(|o| o.fatigue.is_some()).count(),
         lt.deck_kernels,
         first,
         r.timings.long_term_s,
