@@ -250,7 +250,7 @@ fn project_stage() {
         o.name = format!("pedestal shell {e}");
         o.target = deckspec::project::file::OutputTarget::Element(e);
         let mut f = request.clone();
-        f.output = o.name.clone();
+        f.output.clone_from(&o.name);
         project.outputs.push(o);
         project.long_terms[0].fatigue.push(f);
     }
