@@ -417,7 +417,8 @@ pub fn analyse_prestressed_with_progress(
     let t0 = Instant::now();
     let (state, elems) = crate::statics::prestress(model, case, model.size())?;
     let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
-    Ok((modes_of(model, &elems, opts, timing, say)?, state))
+    let held = crate::statics::held_by_tension(model, &state);
+    Ok((modes_of(&held, &elems, opts, timing, say)?, state))
 }
 
 /// The default base reference point: the centroid of the supported nodes (every node with a

@@ -81,6 +81,18 @@ pub fn nodal(
 /// Reaction coefficients: one output per supported DOF (`node N ux reaction`, …) followed by
 /// the six totals about the base reference point (`base Fx`, …, `base Mz`).
 pub fn reactions(model: &Model, analysis: &ModalAnalysis) -> Result<Vec<OutputCoefficients>, ModelError> {
+    reactions_with(model, analysis, None)
+}
+
+/// [`reactions`] with the element stiffness the modes were solved with: `elements` (all of
+/// them, in model order) for a prestressed analysis, whose K + K_σ carries part of the
+/// reaction (a tensioned rope swinging pulls its support sideways by T θ); `None`: each
+/// element's own [`crate::element::element_matrices`] (its initial stress included).
+pub fn reactions_with(
+    model: &Model,
+    analysis: &ModalAnalysis,
+    elements: Option<&[ElementMatrices]>,
+) -> Result<Vec<OutputCoefficients>, ModelError> {
     let v = analysis.modes.len();
     let topo = &analysis.topology;
     // supported (node, dof) → row of K_sf φ
@@ -95,7 +107,14 @@ pub fn reactions(model: &Model, analysis: &ModalAnalysis) -> Result<Vec<OutputCo
         if !cols.iter().any(|&(n, d)| rows.contains_key(&(n, d.index()))) {
             continue;
         }
-        let mat: ElementMatrices = crate::element::element_matrices(model, e)?;
+        let own;
+        let mat: &ElementMatrices = match elements {
+            Some(all) => &all[e],
+            None => {
+                own = crate::element::element_matrices(model, e)?;
+                &own
+            }
+        };
         let k = match t {
             None => std::borrow::Cow::Borrowed(&mat.k),
             Some(t) => std::borrow::Cow::Owned(t.transpose() * &mat.k * t),

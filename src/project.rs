@@ -14,6 +14,7 @@ pub mod imported;
 pub mod live;
 pub mod longterm;
 pub mod pipeline;
+pub mod preload;
 pub mod sweep;
 pub mod text;
 pub mod watch;

@@ -47,7 +47,8 @@ pub enum StaticsError {
     #[error(
         "load case `{case}`: the elastic stiffness K of the static solve is singular or not positive \
          definite (a mechanism in linear statics: add supports or bracing; an unsupported model cannot \
-         carry loads)"
+         carry loads; so is a chain of several trusses or cables off the global axes, whose inner nodes \
+         only a tension holds sideways: give such ropes their tension by *INITIAL CONDITIONS, TYPE=STRESS)"
     )]
     Singular { case: String },
     #[error(
@@ -223,6 +224,22 @@ fn solve_static_with(
                     case.name,
                     dof_name(l.dof),
                     l.value
+                ),
+            )
+            .into());
+        }
+        if !topology.dofs.has_dof(l.node, l.dof) {
+            let node = &model.nodes[l.node];
+            return Err(ModelError::new(
+                l.loc.as_ref().or(Some(&node.loc)),
+                Some(node.id.to_string()),
+                format!(
+                    "load case `{}`: the load {} = {} acts on a DOF node {} does not have (only solid elements \
+                     reach it, and they carry no rotations)",
+                    case.name,
+                    dof_name(l.dof),
+                    l.value,
+                    node.id
                 ),
             )
             .into());
@@ -422,6 +439,27 @@ pub fn prestress(
         .collect();
     check_stability(model, &case.name, &initial, &geometric, &elems)?;
     Ok((state, elems))
+}
+
+/// `model` with every truss (T3D2) that the static state `state` tensions and that carries
+/// no initial stress given its static axial stress N/A as [`crate::model::Element::prestress`],
+/// for the modal analysis' rigid-body decision only (a pretensioned truss holds its nodes
+/// across its axis: a hanging load is a pendulum, not a free body; `crate::modes::rigid`).
+/// Never for element matrices: their K_σ would count the tension a second time.
+pub fn held_by_tension(model: &Model, state: &StaticState) -> Model {
+    let mut marked = model.clone();
+    for (e, el) in marked.elements.iter_mut().enumerate() {
+        let Some(ElementStress::Axial(n)) = state.element_stress.get(e) else { continue };
+        if el.kind != crate::model::ElementType::T3D2 || el.prestress.is_some_and(|s| s != 0.0) || *n <= 0.0 {
+            continue;
+        }
+        if let Some(crate::model::Property::Truss { area, .. }) =
+            el.property.and_then(|i| model.properties.get(i))
+        {
+            el.prestress = Some(n / area);
+        }
+    }
+    marked
 }
 
 /// Refuses a K₀ + K_σ that is not positive definite, with the lowest buckling factor

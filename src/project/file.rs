@@ -41,6 +41,9 @@ pub struct ModelSpec {
     pub base_point_m: Option<[f64; 3]>,
     /// Mass formulation.
     pub mass: MassFormulation,
+    /// `preload = { … }`: the static load case the modes are taken about
+    /// ([`super::preload`]); `None`: the deck's own (if any).
+    pub preload: Option<super::preload::PreloadSpec>,
     #[serde(skip)]
     pub loc: Loc,
 }
@@ -352,6 +355,7 @@ struct RawModel {
     base_point: Option<Spanned<Vec<f64>>>,
     #[serde(default)]
     mass: MassFormulation,
+    preload: Option<Spanned<super::preload::RawPreload>>,
 }
 
 #[derive(Deserialize)]
@@ -603,6 +607,17 @@ pub fn parse(dir: &Path, file: &Path, text: &str) -> Result<Project, ProjectErro
         }
         None => None,
     };
+    let preload = match &m.preload {
+        Some(p) if basis.is_some() => {
+            return Err(cx.err_at(
+                &p.span(),
+                "[model] preload applies to file = \"….inp\" only: imported modes (basis = \"FILE\") are taken as \
+                 they are",
+            ));
+        }
+        Some(p) => Some(super::preload::spec(&cx, p)?),
+        None => None,
+    };
     let model = ModelSpec {
         file: model_file,
         modes,
@@ -610,6 +625,7 @@ pub fn parse(dir: &Path, file: &Path, text: &str) -> Result<Project, ProjectErro
         basis,
         base_point_m: base_point,
         mass: m.mass,
+        preload,
         loc: cx.loc(&model_span),
     };
 

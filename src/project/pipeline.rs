@@ -176,6 +176,7 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
             outside.join(", ")
         ));
     }
+    super::preload::load_case(project, model)?;
     for o in &project.outputs {
         match &o.target {
             OutputTarget::Node(id) => {
@@ -344,27 +345,52 @@ fn modal_options(project: &Project, model: &Model) -> ModalOptions {
     }
 }
 
-fn with_mass(project: &Project, model: &Model) -> Model {
+/// The model as the project solves it: its mass formulation, and `[model] preload` as the
+/// model's load case (the deck's own preload, if any, stays).
+fn with_mass(project: &Project, model: &Model) -> Result<Model, ProjectError> {
     let mut m = model.clone();
     m.mass_formulation = project.model.mass;
-    m
+    if let Some(case) = super::preload::load_case(project, model)? {
+        m.preload = Some(case);
+    }
+    Ok(m)
 }
 
 /// Modes stage (solve): the modal analysis of the model with the project's mass and base.
 pub fn modes_stage(project: &Project, model: &Model) -> Result<ModalAnalysis, ProjectError> {
-    let model = with_mass(project, model);
+    let model = with_mass(project, model)?;
     crate::modes::analyse(&model, &modal_options(project, &model))
         .map_err(|e| ProjectError::Analysis(e.to_string()))
 }
 
-/// Element matrices of every element of `model` (in parallel).
+/// Element matrices of every element of `model` (in parallel); with a [`Model::preload`],
+/// those of the prestressed system about its static state ([`crate::statics::prestress`]).
 fn all_element_matrices(model: &Model) -> Result<Vec<crate::element::ElementMatrices>, ProjectError> {
+    Ok(solved_system(model)?.0)
+}
+
+/// [`all_element_matrices`] and the model the modal analysis takes them with: `model`
+/// itself, or with a preload [`crate::statics::held_by_tension`] (its tensioned trusses hold
+/// their nodes for the rigid-body decision).
+fn solved_system(
+    model: &Model,
+) -> Result<(Vec<crate::element::ElementMatrices>, std::borrow::Cow<'_, Model>), ProjectError> {
     use rayon::prelude::*;
     let size = model.size();
+    if let Some(case) = &model.preload {
+        return match crate::statics::prestress(model, case, size) {
+            Ok((state, elems)) => {
+                Ok((elems, std::borrow::Cow::Owned(crate::statics::held_by_tension(model, &state))))
+            }
+            Err(crate::statics::StaticsError::Model(e)) => Err(ProjectError::Input(e.to_string())),
+            Err(e) => Err(ProjectError::Analysis(e.to_string())),
+        };
+    }
     (0..model.elements.len())
         .into_par_iter()
         .map(|e| crate::element::element_matrices_in(model, e, size))
         .collect::<Result<Vec<_>, _>>()
+        .map(|elems| (elems, std::borrow::Cow::Borrowed(model)))
         .map_err(|e| ProjectError::Input(e.to_string()))
 }
 
@@ -380,10 +406,10 @@ fn modes_stage_reusing(
     say: &dyn Fn(&str),
 ) -> Result<ModalAnalysis, ProjectError> {
     use crate::eigen;
-    let model = with_mass(project, model);
+    let model = with_mass(project, model)?;
     let opts = modal_options(project, &model);
     let t0 = Instant::now();
-    let elems = all_element_matrices(&model)?;
+    let (elems, model) = solved_system(&model)?;
     let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
     let solve = |system: &crate::assembly::SystemMatrices| {
         counters.assembly += 1;
@@ -420,9 +446,9 @@ pub fn analysis_from_modes(
     model: &Model,
     mut modes: ModeSet,
 ) -> Result<ModalAnalysis, ProjectError> {
-    let model = with_mass(project, model);
+    let model = with_mass(project, model)?;
     let t0 = Instant::now();
-    let elems = all_element_matrices(&model)?;
+    let (elems, model) = solved_system(&model)?;
     let (topology, warnings) =
         Topology::new(&model, &elems).map_err(|e| ProjectError::Input(e.to_string()))?;
     let system = topology.assemble_values(&elems).map_err(|e| ProjectError::Input(e.to_string()))?;
@@ -522,7 +548,13 @@ pub fn basis_stage_with_limits(
             }
             OutputQuantity::Reaction | OutputQuantity::BaseForce => {
                 if reactions.is_none() {
-                    reactions = Some(crate::outputs::reactions(model, analysis).map_err(input)?);
+                    // a prestressed model's reactions take the K + K_σ its modes were solved with
+                    let prepared = with_mass(project, model)?;
+                    let elems =
+                        prepared.preload.is_some().then(|| all_element_matrices(&prepared)).transpose()?;
+                    reactions = Some(
+                        crate::outputs::reactions_with(model, analysis, elems.as_deref()).map_err(input)?,
+                    );
                 }
                 let all = reactions.as_deref().unwrap_or_default();
                 if o.quantity == OutputQuantity::BaseForce {
@@ -1541,7 +1573,11 @@ impl Pipeline {
         t: &mut StageTimings,
     ) -> Result<(Arc<ModalAnalysis>, String, ModesSource), ProjectError> {
         let m = &project.model;
-        let spec = json_bytes(&(m.modes, m.mass, &m.base, m.base_point_m));
+        // The preload enters only when given, so the keys of projects without one stay as they were.
+        let spec = match &m.preload {
+            None => json_bytes(&(m.modes, m.mass, &m.base, m.base_point_m)),
+            Some(p) => json_bytes(&(m.modes, m.mass, &m.base, m.base_point_m, p)),
+        };
         // The cache's format and the formulation it was solved with are part of the key: a
         // build with a corrected element never reads the modes of an older one.
         let key = hash_parts(&[parse_key.as_bytes(), &spec, cache::key_salt().as_bytes()]);

@@ -13,6 +13,7 @@ mod project_basis;
 mod project_file_strict;
 mod project_long_term;
 mod project_pipeline;
+mod project_preload;
 mod project_section_forces;
 mod project_shell_stress;
 mod project_sweep;

@@ -1,0 +1,187 @@
+//! `[model] preload`: the static load case of a project's prestressed modes (issue #19),
+//! for the common crane case without writing load steps in the deck.
+//!
+//! ```toml
+//! [model]
+//! file = "crane.inp"
+//! base = "DECK"
+//! preload = { gravity = [0, 0, -9.80665] }          # self-weight of all the model's mass
+//! # or with nodal loads (N, N·m, global axes), on a node or on every node of a node set:
+//! # preload = { gravity = [0, 0, -9.80665], loads = [{ node = 123, force = [0, 0, -2e4] },
+//! #                                                   { nset = "HOOK", moment = [0, 1e3, 0] }] }
+//! ```
+//!
+//! `gravity` (m/s², global axes) loads the mass of every element and point mass (the
+//! consistent f = M r_g, see [`crate::model::GravityLoad`]); a `*MASS` hook load is included.
+//! Each `loads` entry names exactly one of `node` (a node id) and `nset` (a node set of the
+//! model, or an id range `a:b`) and at least one of `force` (N) and `moment` (N·m); a set
+//! load puts the whole force on each of its nodes, as `*CLOAD` on a set does. The static
+//! state and its stress stiffness then enter the modes ([`crate::statics::prestress`]). A
+//! deck that states its own preload (a linear `*STATIC` step followed by `*STEP,
+//! PERTURBATION`) is refused with a project preload: the loads are given in one place.
+
+use serde::{Deserialize, Serialize};
+use toml::Spanned;
+
+use super::ProjectError;
+use super::file::{Ctx, Loc, Project};
+use crate::model::{Dof, LoadCase, Model, NodalLoad};
+
+/// The name of the project's load case in messages and tables.
+pub const PRELOAD_CASE: &str = "[model] preload";
+
+/// `[model] preload` as written.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawPreload {
+    gravity: Option<Spanned<Vec<f64>>>,
+    loads: Option<Vec<Spanned<RawLoad>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLoad {
+    node: Option<u64>,
+    nset: Option<String>,
+    force: Option<Spanned<Vec<f64>>>,
+    moment: Option<Spanned<Vec<f64>>>,
+}
+
+/// `[model] preload`, checked (finite numbers of the right lengths); the nodes are checked
+/// against the model by [`load_case`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PreloadSpec {
+    /// Acceleration of gravity (m/s², global axes) on all the model's mass.
+    pub gravity: Option<[f64; 3]>,
+    /// Nodal loads.
+    pub loads: Vec<PreloadLoad>,
+    #[serde(skip)]
+    pub loc: Loc,
+}
+
+/// Where a preload's nodal load acts.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum PreloadTarget {
+    /// A node id.
+    Node(u64),
+    /// Every node of a node set (or id range `a:b`).
+    Nset(String),
+}
+
+/// A nodal load of `[model] preload`: force (N) and moment (N·m), global axes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PreloadLoad {
+    pub target: PreloadTarget,
+    pub force: [f64; 3],
+    pub moment: [f64; 3],
+    #[serde(skip)]
+    pub loc: Loc,
+}
+
+fn finite3(cx: &Ctx, what: &str, form: &str, v: &Spanned<Vec<f64>>) -> Result<[f64; 3], ProjectError> {
+    let a = v.get_ref();
+    let a: [f64; 3] = a
+        .as_slice()
+        .try_into()
+        .map_err(|_| cx.err_at(&v.span(), format!("{what}: expected 3 numbers {form}, found {}", a.len())))?;
+    if let Some(x) = a.iter().find(|x| !x.is_finite()) {
+        return Err(cx.err_at(&v.span(), format!("{what}: {x} is not a finite number")));
+    }
+    Ok(a)
+}
+
+/// Checks `[model] preload` as written (lengths, finiteness, one target per load).
+pub(super) fn spec(cx: &Ctx, raw: &Spanned<RawPreload>) -> Result<PreloadSpec, ProjectError> {
+    let r = raw.get_ref();
+    let gravity = r
+        .gravity
+        .as_ref()
+        .map(|g| finite3(cx, "[model] preload gravity", "[gx, gy, gz] (m/s²)", g))
+        .transpose()?;
+    let mut loads = Vec::new();
+    for (i, l) in r.loads.iter().flatten().enumerate() {
+        let head = format!("[model] preload loads[{i}]");
+        let w = l.get_ref();
+        let target = match (&w.node, &w.nset) {
+            (Some(n), None) => PreloadTarget::Node(*n),
+            (None, Some(s)) => PreloadTarget::Nset(s.clone()),
+            _ => {
+                return Err(
+                    cx.err_at(&l.span(), format!("{head}: give exactly one of node = ID and nset = \"SET\""))
+                );
+            }
+        };
+        if w.force.is_none() && w.moment.is_none() {
+            return Err(cx.err_at(
+                &l.span(),
+                format!("{head}: give force = [fx, fy, fz] (N) or moment = [mx, my, mz] (N·m)"),
+            ));
+        }
+        let force = w.force.as_ref().map(|f| finite3(cx, &format!("{head} force"), "[fx, fy, fz] (N)", f));
+        let moment =
+            w.moment.as_ref().map(|m| finite3(cx, &format!("{head} moment"), "[mx, my, mz] (N·m)", m));
+        loads.push(PreloadLoad {
+            target,
+            force: force.transpose()?.unwrap_or_default(),
+            moment: moment.transpose()?.unwrap_or_default(),
+            loc: cx.loc(&l.span()),
+        });
+    }
+    if gravity.is_none() && loads.is_empty() {
+        return Err(cx.err_at(
+            &raw.span(),
+            "[model] preload: give gravity = [gx, gy, gz] (m/s²) and/or loads = [{ node = ID, force = [fx, fy, fz] }]",
+        ));
+    }
+    Ok(PreloadSpec { gravity, loads, loc: cx.loc(&raw.span()) })
+}
+
+/// The load case of the project's `[model] preload` on `model` (`None` without one), its
+/// nodes resolved: an error at `project.toml:line:col` for a node or node set the model
+/// does not have, and for a deck that states its own preload.
+pub fn load_case(project: &Project, model: &Model) -> Result<Option<LoadCase>, ProjectError> {
+    let Some(p) = &project.model.preload else { return Ok(None) };
+    if let Some(own) = &model.preload {
+        return Err(ProjectError::Input(format!(
+            "{}: [model] preload: {} states its own preload (load case `{}`: a linear *STATIC step followed by \
+             *STEP, PERTURBATION); give the loads in one place: remove [model] preload or the deck's static step",
+            project.at(p.loc),
+            project.model.file.display(),
+            own.name
+        )));
+    }
+    let mut case = LoadCase::new(PRELOAD_CASE);
+    if let Some(g) = p.gravity {
+        case = case.with_gravity(g);
+    }
+    for (i, l) in p.loads.iter().enumerate() {
+        let nodes: Vec<usize> = match &l.target {
+            PreloadTarget::Node(id) => match model.node_index(*id) {
+                Some(n) => vec![n],
+                None => {
+                    return Err(ProjectError::Input(format!(
+                        "{}: [model] preload loads[{i}]: node {id} is not in the model",
+                        project.at(l.loc)
+                    )));
+                }
+            },
+            PreloadTarget::Nset(s) => match model.node_set(s) {
+                Some(v) if !v.is_empty() => v.into_owned(),
+                _ => {
+                    return Err(ProjectError::Input(format!(
+                        "{}: [model] preload loads[{i}]: node set \"{s}\" is not in the model (or empty)",
+                        project.at(l.loc)
+                    )));
+                }
+            },
+        };
+        for n in nodes {
+            for (k, v) in l.force.iter().chain(&l.moment).enumerate() {
+                if *v != 0.0 {
+                    case.nodal.push(NodalLoad { node: n, dof: Dof::ALL[k], value: *v, loc: None });
+                }
+            }
+        }
+    }
+    Ok(Some(case))
+}
