@@ -108,12 +108,11 @@ pub fn reactions_with(
             continue;
         }
         let own;
-        let mat: &ElementMatrices = match elements {
-            Some(all) => &all[e],
-            None => {
-                own = crate::element::element_matrices(model, e)?;
-                &own
-            }
+        let mat: &ElementMatrices = if let Some(all) = elements {
+            &all[e]
+        } else {
+            own = crate::element::element_matrices(model, e)?;
+            &own
         };
         let k = match t {
             None => std::borrow::Cow::Borrowed(&mat.k),

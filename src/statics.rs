@@ -234,7 +234,7 @@ fn solve_static_with(
                 l.loc.as_ref().or(Some(&node.loc)),
                 Some(node.id.to_string()),
                 format!(
-                    "load case `{}`: the load {} = {} acts on a DOF node {} does not have (only solid elements \
+                    "load case `{}`: the load {} = {} acts on a DOF {} does not have (only solid elements \
                      reach it, and they carry no rotations)",
                     case.name,
                     dof_name(l.dof),

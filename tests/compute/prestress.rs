@@ -459,6 +459,14 @@ fn a_loaded_solid_and_a_loaded_nastran_bar_are_refused_by_name() {
         "cube.inp:11:1: element 1: the static state strains this C3D8 solid, and the stress stiffness of \
          solids is not implemented yet: prestressed modes of models whose solids carry load are refused"
     );
+    // a moment on a node only the solid reaches: it has no rotations, the load would be lost
+    let case = LoadCase::new("twist").with_nodal(6, Dof::Rx, 5.0);
+    let err = deckspec::statics::solve_static(&model, &case, model.size()).expect_err("refused").to_string();
+    assert_eq!(
+        err,
+        "cube.inp:8:1: node 7: load case `twist`: the load rx = 5 acts on a DOF node 7 does not have (only solid \
+         elements reach it, and they carry no rotations)"
+    );
     // a Nastran CBAR cantilever under a tip load: its bar formulation has no stress stiffness yet
     let mut bdf = String::from(
         "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nMAT1,1,2.1+11,,.3,7850.\nPBAR,1,1,.01,1.-5,1.-5,2.-5\n",
