@@ -673,6 +673,12 @@ pub fn long_term_stage(
     };
     let report = evaluate_set(&spec.name, &cells, &inputs, &lt)
         .map_err(|e| ProjectError::Analysis(format!("{head}: {e}")))?;
+    warnings.extend(report.outputs.iter().filter(|o| o.exceedance.is_empty()).map(|o| {
+        format!(
+            "warning: [[long_term]] \"{}\": output \"{}\" does not move in any sea state (every spectral moment is zero): its return values are its mean, its fatigue damage 0",
+            spec.name, o.name
+        )
+    }));
     let mut fatigue_ranking: Vec<FatigueUtilisation> = report
         .outputs
         .iter()

@@ -28,6 +28,12 @@ pub fn exceedance_curve(lt: &LongTermResult, output: usize) -> Result<Exceedance
             lt.report.outputs.len()
         ))
     })?;
+    if o.exceedance.is_empty() {
+        return Err(PlotError::NotApplicable(format!(
+            "exceedance of {}: it does not move in any sea state (its return values are its mean)",
+            o.name
+        )));
+    }
     let levels = o
         .return_values
         .iter()

@@ -775,3 +775,37 @@ fn bad_beam_stress_outputs_are_errors_with_their_place() {
         "P:32:1: [[output]] \"b\": element 99 is not in the model"
     );
 }
+
+/// An output that no sea state moves (the displacement of a clamped node relative to the
+/// deck) no longer fails the whole set: its return values are its mean (0 here, exactly), it
+/// has no exceedance curve, and the set says so in a warning; the other outputs are as before.
+#[test]
+fn an_output_no_sea_state_moves_is_reported_still_with_a_warning() {
+    let (_tmp, dir) = crate::common::long_term_strip();
+    let toml = dir.join("project.toml");
+    let text = std::fs::read_to_string(&toml).expect("read");
+    let text = text.replace(
+        "[[long_term]]",
+        "[[output]]\nname = \"clamped\"\nnode = 1\nquantity = \"displacement\"\ndof = \"uz\"\n\n[[long_term]]",
+    );
+    std::fs::write(&toml, text).expect("write");
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r = p.run(&load(&dir).expect("project loads"), None).expect("run");
+    let lt = &r.long_term[0];
+    let still = lt.report.outputs.iter().find(|o| o.name == "clamped uz").expect("the clamped output");
+    assert!(still.exceedance.is_empty());
+    assert!(still.return_values.iter().all(|v| v.value == 0.0), "{:?}", still.return_values);
+    let k = lt.report.outputs.iter().position(|o| o.name == "clamped uz").expect("index");
+    assert_eq!(
+        deckspec::report::longterm::exceedance_curve(lt, k).map(|_| ()).unwrap_err().to_string(),
+        "not applicable: exceedance of clamped uz: it does not move in any sea state (its return values are its mean)"
+    );
+    let tip = lt.report.outputs.iter().find(|o| o.name == "tip uz").expect("tip");
+    assert!(!tip.exceedance.is_empty() && tip.return_values.iter().all(|v| v.value > 0.0));
+    assert!(
+        lt.warnings.contains(&"warning: [[long_term]] \"two headings\": output \"clamped uz\" does not move in any sea state (every spectral moment is zero): its return values are its mean, its fatigue damage 0".to_string()),
+        "{:?}",
+        lt.warnings
+    );
+}

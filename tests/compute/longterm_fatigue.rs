@@ -236,10 +236,27 @@ fn error_messages() {
     );
     let zero = vec![Moments::default(); 3];
     let zero: &'static [Moments] = Box::leak(zero.into_boxed_slice());
-    assert_eq!(
-        evaluate_output(&cells, &input(zero), &opts).unwrap_err().to_string(),
-        "output 'weld 7': no cell of non-zero probability has a response (every variance is zero)"
-    );
+    // An output no cell moves (every moment zero) is not an error: it stays at its mean, so
+    // every return level is the largest |mean| of the cells (exact), there is no curve, and
+    // its fatigue damage is 0 with no life.
+    let r = evaluate_output(&cells, &input(zero), &opts).expect("a still output");
+    assert!(r.exceedance.is_empty());
+    assert!(r.return_values.iter().all(|v| v.value == 0.0), "{:?}", r.return_values);
+    let means: &'static [f64] = Box::leak(vec![0.5, -2.0, 1.0].into_boxed_slice());
+    let abs = LongTermOptions { max_of: MaxOf::AbsY, ..opts.clone() };
+    let still = OutputInput {
+        means: Some(means),
+        fatigue: Some(FatigueInput { spec: &spec, fractional: None }),
+        ..input(zero)
+    };
+    let r = evaluate_output(&cells, &still, &abs).expect("a still output");
+    assert_eq!(r.return_values.len(), abs.return_periods_years.len());
+    assert!(r.return_values.iter().all(|v| v.value == 2.0), "{:?}", r.return_values);
+    let f = r.fatigue.expect("fatigue asked for");
+    assert_eq!((f.damage, f.life_years, f.equivalent_stress_range_pa), (0.0, None, 0.0));
+    let y = LongTermOptions { max_of: MaxOf::Y, ..opts.clone() };
+    let r = evaluate_output(&cells, &OutputInput { fatigue: None, ..still }, &y).expect("a still output");
+    assert!(r.return_values.iter().all(|v| v.value == 1.0), "{:?}", r.return_values);
     let lt =
         LongTermDistribution::new(&one_cell(), &good[..1], None, PeakModel::Rice, MaxOf::Y).expect("valid");
     assert_eq!(

@@ -22,6 +22,7 @@
 //! for a set not built from a scatter diagram.
 
 use super::{CellSet, LongTermDistribution, LongTermError, LongTermOptions};
+use crate::response::extremes::MaxOf;
 use crate::response::fatigue::damage::{DamageMethod, FractionalMoments, MethodValues};
 use crate::response::fatigue::{FatigueSpec, fatigue_over_cells};
 use crate::response::stats::Moments;
@@ -118,19 +119,41 @@ pub fn evaluate_output(
 ) -> Result<LongTermOutputReport, LongTermError> {
     opts.validate()?;
     let inner = || -> Result<LongTermOutputReport, LongTermError> {
-        let dist =
-            LongTermDistribution::new(cells, input.moments, input.means, opts.peak_model, opts.max_of)?;
-        let return_values = opts
-            .return_periods_years
-            .iter()
-            .map(|&t| {
-                Ok(ReturnValue { return_period_years: t, value: dist.return_value(t, &opts.exposure)? })
-            })
-            .collect::<Result<Vec<_>, LongTermError>>()?;
-        let longest =
-            opts.return_periods_years.iter().copied().fold(opts.exposure.design_life_years, f64::max);
-        let (lo, hi) = dist.curve_range(dist.peaks_in_years(longest * opts.exposure.operational_fraction))?;
-        let exceedance = dist.exceedance_curve(lo, hi, opts.curve_points);
+        let (return_values, exceedance) = match static_level(cells, input, opts)? {
+            // No cell moves the output: it stays at its mean in every sea state, so every
+            // return level is the largest mean and there are no peaks to draw a curve of.
+            Some(level) => (
+                opts.return_periods_years
+                    .iter()
+                    .map(|&t| ReturnValue { return_period_years: t, value: level })
+                    .collect(),
+                Vec::new(),
+            ),
+            None => {
+                let dist = LongTermDistribution::new(
+                    cells,
+                    input.moments,
+                    input.means,
+                    opts.peak_model,
+                    opts.max_of,
+                )?;
+                let return_values = opts
+                    .return_periods_years
+                    .iter()
+                    .map(|&t| {
+                        Ok(ReturnValue {
+                            return_period_years: t,
+                            value: dist.return_value(t, &opts.exposure)?,
+                        })
+                    })
+                    .collect::<Result<Vec<_>, LongTermError>>()?;
+                let longest =
+                    opts.return_periods_years.iter().copied().fold(opts.exposure.design_life_years, f64::max);
+                let (lo, hi) =
+                    dist.curve_range(dist.peaks_in_years(longest * opts.exposure.operational_fraction))?;
+                (return_values, dist.exceedance_curve(lo, hi, opts.curve_points))
+            }
+        };
         let fatigue = match input.fatigue {
             None => None,
             Some(f) => {
@@ -162,6 +185,33 @@ pub fn evaluate_output(
         })
     };
     inner().map_err(|e| e.for_output(input.name))
+}
+
+/// The level of an output that no cell of non-zero probability moves (every moment zero):
+/// the largest mean over those cells (of |y| when the peaks are of |y|), or `None` when some
+/// cell has a response. A set whose cells all have zero probability is an error.
+pub fn static_level(
+    cells: &CellSet,
+    input: &OutputInput,
+    opts: &LongTermOptions,
+) -> Result<Option<f64>, LongTermError> {
+    if input.moments.len() != cells.len() || input.means.is_some_and(|m| m.len() != cells.len()) {
+        return Ok(None); // the distribution reports the mismatch
+    }
+    let live: Vec<usize> = (0..cells.len()).filter(|&i| cells.cells[i].probability > 0.0).collect();
+    if live.is_empty() {
+        return Err(LongTermError::Invalid("no cell has a non-zero probability".into()));
+    }
+    let still = |m: &Moments| m.m0 == 0.0 && m.m1 == 0.0 && m.m2 == 0.0 && m.m4 == 0.0;
+    if !live.iter().all(|&i| still(&input.moments[i])) {
+        return Ok(None);
+    }
+    let mean = |i: usize| input.means.map_or(0.0, |m| m[i]);
+    let level = match opts.max_of {
+        MaxOf::Y => live.iter().map(|&i| mean(i)).fold(f64::NEG_INFINITY, f64::max),
+        MaxOf::AbsY => live.iter().map(|&i| mean(i).abs()).fold(0.0, f64::max),
+    };
+    Ok(Some(level))
 }
 
 /// Every output of a set (in parallel over outputs).
