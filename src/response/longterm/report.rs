@@ -119,40 +119,31 @@ pub fn evaluate_output(
 ) -> Result<LongTermOutputReport, LongTermError> {
     opts.validate()?;
     let inner = || -> Result<LongTermOutputReport, LongTermError> {
-        let (return_values, exceedance) = match static_level(cells, input, opts)? {
-            // No cell moves the output: it stays at its mean in every sea state, so every
-            // return level is the largest mean and there are no peaks to draw a curve of.
-            Some(level) => (
+        // No cell moves the output: it stays at its mean in every sea state, so every
+        // return level is the largest mean and there are no peaks to draw a curve of.
+        let (return_values, exceedance) = if let Some(level) = static_level(cells, input, opts)? {
+            (
                 opts.return_periods_years
                     .iter()
                     .map(|&t| ReturnValue { return_period_years: t, value: level })
                     .collect(),
                 Vec::new(),
-            ),
-            None => {
-                let dist = LongTermDistribution::new(
-                    cells,
-                    input.moments,
-                    input.means,
-                    opts.peak_model,
-                    opts.max_of,
-                )?;
-                let return_values = opts
-                    .return_periods_years
-                    .iter()
-                    .map(|&t| {
-                        Ok(ReturnValue {
-                            return_period_years: t,
-                            value: dist.return_value(t, &opts.exposure)?,
-                        })
-                    })
-                    .collect::<Result<Vec<_>, LongTermError>>()?;
-                let longest =
-                    opts.return_periods_years.iter().copied().fold(opts.exposure.design_life_years, f64::max);
-                let (lo, hi) =
-                    dist.curve_range(dist.peaks_in_years(longest * opts.exposure.operational_fraction))?;
-                (return_values, dist.exceedance_curve(lo, hi, opts.curve_points))
-            }
+            )
+        } else {
+            let dist =
+                LongTermDistribution::new(cells, input.moments, input.means, opts.peak_model, opts.max_of)?;
+            let return_values = opts
+                .return_periods_years
+                .iter()
+                .map(|&t| {
+                    Ok(ReturnValue { return_period_years: t, value: dist.return_value(t, &opts.exposure)? })
+                })
+                .collect::<Result<Vec<_>, LongTermError>>()?;
+            let longest =
+                opts.return_periods_years.iter().copied().fold(opts.exposure.design_life_years, f64::max);
+            let (lo, hi) =
+                dist.curve_range(dist.peaks_in_years(longest * opts.exposure.operational_fraction))?;
+            (return_values, dist.exceedance_curve(lo, hi, opts.curve_points))
         };
         let fatigue = match input.fatigue {
             None => None,
