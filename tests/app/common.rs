@@ -13,13 +13,10 @@ pub fn tutorial_copy() -> (tempfile::TempDir, PathBuf) {
     (tmp, dir)
 }
 
-/// A 1 m × 0.2 m steel strip, 10 mm thick, clamped along x = 0, 4 × 1 S4 elements, with a
-/// 20 kg tip mass and a beam post (the model of `project_long_term.rs`), with one
-/// `[[long_term]]` set over a 3 × 3 scatter diagram at two headings (18 cells, 14 of them
-/// run) and fatigue of the root's shell stresses: a long-term project small enough for the
-/// dev profile.
-pub fn long_term_strip() -> (tempfile::TempDir, PathBuf) {
-    const INP: &str = "\
+/// The strip model: a 1 m × 0.2 m steel strip, 10 mm thick, clamped along x = 0 (node set
+/// DECK), 4 × 1 S4 elements, with a 20 kg tip mass and a beam post; shared by the long-term,
+/// shell-stress and TUI tests.
+pub const STRIP_INP: &str = "\
 *NODE
 1, 0, 0, 0
 2, 0.25, 0, 0
@@ -58,6 +55,13 @@ pub fn long_term_strip() -> (tempfile::TempDir, PathBuf) {
 *BOUNDARY
 DECK, ENCASTRE
 ";
+
+/// A 1 m × 0.2 m steel strip, 10 mm thick, clamped along x = 0, 4 × 1 S4 elements, with a
+/// 20 kg tip mass and a beam post ([`STRIP_INP`]), with one
+/// `[[long_term]]` set over a 3 × 3 scatter diagram at two headings (18 cells, 14 of them
+/// run) and fatigue of the root's shell stresses: a long-term project small enough for the
+/// dev profile.
+pub fn long_term_strip() -> (tempfile::TempDir, PathBuf) {
     const TOML: &str = r#"[model]
 file = "plate.inp"
 modes = 3
@@ -103,7 +107,7 @@ design_fatigue_factor = 3
 "#;
     const SCATTER: &str = "# values = percent\nhs_m,5,7,9\n1,20,10,0\n3,10,40,10\n5,0,5,5\n";
     let tmp = tempfile::tempdir().expect("temp dir");
-    for (f, text) in [("plate.inp", INP), ("project.toml", TOML), ("scatter.csv", SCATTER)] {
+    for (f, text) in [("plate.inp", STRIP_INP), ("project.toml", TOML), ("scatter.csv", SCATTER)] {
         std::fs::write(tmp.path().join(f), text).expect("write the strip project");
     }
     let dir = tmp.path().to_path_buf();

@@ -9,47 +9,9 @@ use std::path::PathBuf;
 
 use deckspec::project::{Pipeline, load};
 
-/// A 1 m × 0.2 m steel strip, 10 mm thick, clamped along x = 0, 4 × 1 S4 elements, in the
-/// xy plane (bending about y, deflection along z), with a 20 kg tip mass; one beam beside it.
-const INP: &str = "\
-*NODE
-1, 0, 0, 0
-2, 0.25, 0, 0
-3, 0.5, 0, 0
-4, 0.75, 0, 0
-5, 1.0, 0, 0
-6, 0, 0.2, 0
-7, 0.25, 0.2, 0
-8, 0.5, 0.2, 0
-9, 0.75, 0.2, 0
-10, 1.0, 0.2, 0
-11, 0, 0, 1.0
-*NSET, NSET=DECK
-1, 6, 11
-*ELEMENT, TYPE=S4, ELSET=PLATE
-1, 1, 2, 7, 6
-2, 2, 3, 8, 7
-3, 3, 4, 9, 8
-4, 4, 5, 10, 9
-*ELEMENT, TYPE=B31, ELSET=POST
-20, 11, 1
-*ELEMENT, TYPE=MASS, ELSET=TIP
-30, 10
-*MATERIAL, NAME=STEEL
-*ELASTIC
-2.1e11, 0.3
-*DENSITY
-7850.
-*SHELL SECTION, ELSET=PLATE, MATERIAL=STEEL
-0.01
-*BEAM SECTION, ELSET=POST, MATERIAL=STEEL, SECTION=CIRC
-0.05
-1., 0., 0.
-*MASS, ELSET=TIP
-20.
-*BOUNDARY
-DECK, ENCASTRE
-";
+// A 1 m × 0.2 m steel strip, 10 mm thick, clamped along x = 0, 4 × 1 S4 elements, in the
+// xy plane (bending about y, deflection along z), with a 20 kg tip mass; one beam beside it.
+use crate::common::STRIP_INP as INP;
 
 fn project(outputs: &str) -> (tempfile::TempDir, PathBuf) {
     let toml = format!(
