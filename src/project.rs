@@ -47,4 +47,13 @@ impl ProjectError {
             ProjectError::Analysis(_) => 1,
         }
     }
+
+    /// The same kind of error (input or analysis) with another message.
+    #[must_use]
+    pub fn reworded(&self, message: String) -> ProjectError {
+        match self {
+            ProjectError::Input(_) => ProjectError::Input(message),
+            ProjectError::Analysis(_) => ProjectError::Analysis(message),
+        }
+    }
 }

@@ -495,6 +495,26 @@ pub(super) struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
+    /// The `[[case]]` named by `name` (of the table `head`), or an error at the name listing
+    /// the cases there are.
+    pub(super) fn case_named<'c>(
+        &self,
+        head: &str,
+        name: &Spanned<String>,
+        cases: &'c [CaseSpec],
+    ) -> Result<&'c CaseSpec, ProjectError> {
+        let n = name.get_ref();
+        cases.iter().find(|c| c.name == *n).ok_or_else(|| {
+            self.err_at(
+                &name.span(),
+                format!(
+                    "{head}: case: no [[case]] named \"{n}\" (cases: {})",
+                    cases.iter().map(|c| format!("\"{}\"", c.name)).collect::<Vec<_>>().join(", ")
+                ),
+            )
+        })
+    }
+
     pub(super) fn err_at(&self, span: &Range<usize>, message: impl std::fmt::Display) -> ProjectError {
         let l = loc_of(self.text, span.start);
         ProjectError::Input(format!("{}:{}:{}: {message}", self.file.display(), l.line, l.col))
@@ -833,15 +853,7 @@ fn sweep(cx: &Ctx, s: &Spanned<RawSweep>, cases: &[CaseSpec]) -> Result<SweepSpe
     let r = s.get_ref();
     let head = format!("[[sweep]] \"{}\"", r.name);
     let case_name = r.case.get_ref();
-    let Some(case) = cases.iter().find(|c| c.name == *case_name) else {
-        return Err(cx.err_at(
-            &r.case.span(),
-            format!(
-                "{head}: case: no [[case]] named \"{case_name}\" (cases: {})",
-                cases.iter().map(|c| format!("\"{}\"", c.name)).collect::<Vec<_>>().join(", ")
-            ),
-        ));
-    };
+    let case = cx.case_named(&head, &r.case, cases)?;
     if !matches!(case.kind, CaseKind::Sea { .. }) {
         return Err(cx.err_at(
             &r.case.span(),

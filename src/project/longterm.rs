@@ -288,15 +288,7 @@ pub(super) fn spec(
     let r = l.get_ref();
     let head = format!("[[long_term]] \"{}\"", r.name);
     let case_name = r.case.get_ref();
-    let Some(case) = cases.iter().find(|c| c.name == *case_name) else {
-        return Err(cx.err_at(
-            &r.case.span(),
-            format!(
-                "{head}: case: no [[case]] named \"{case_name}\" (cases: {})",
-                cases.iter().map(|c| format!("\"{}\"", c.name)).collect::<Vec<_>>().join(", ")
-            ),
-        ));
-    };
+    let case = cx.case_named(&head, &r.case, cases)?;
     let CaseKind::Sea { heading_deg, .. } = &case.kind else {
         return Err(cx.err_at(
             &r.case.span(),
@@ -594,13 +586,7 @@ pub fn long_term_stage(
         }
         out
     };
-    let wrap = |n: usize, e: ProjectError| {
-        let m = at(run_cells[n], e.to_string());
-        match e {
-            ProjectError::Input(_) => ProjectError::Input(m),
-            ProjectError::Analysis(_) => ProjectError::Analysis(m),
-        }
-    };
+    let wrap = |n: usize, e: ProjectError| e.reworded(at(run_cells[n], e.to_string()));
     let run = super::seastate::evaluate(
         project,
         case,

@@ -211,10 +211,7 @@ pub fn sweep_stage(
             "{head}: sea state {} = {}, {} = {}: {e}",
             rows.name, rows.values[i], columns.name, columns.values[j]
         );
-        match e {
-            ProjectError::Input(_) => ProjectError::Input(msg),
-            ProjectError::Analysis(_) => ProjectError::Analysis(msg),
-        }
+        e.reworded(msg)
     };
     let states: Vec<CaseSpec> = cells.iter().map(|&(i, j)| point_case(i, j)).collect();
     // The grid-convergence check runs at the sweep's corner sea states only (see the module
