@@ -555,9 +555,31 @@ pub struct Model {
     /// `*STATIC` step a `*STEP, PERTURBATION` frequency step follows. When present,
     /// [`crate::modes::analyse`] computes the modes about its static state.
     pub preload: Option<LoadCase>,
+    /// Instance-qualified names (`Mast-1.13`) of the nodes an `.inp` reader copied from
+    /// parts, by internal [`NodeId`] (see `crate::input::inp`); empty for a flat deck.
+    pub node_labels: BTreeMap<u64, String>,
+    /// Likewise for elements, by internal [`ElementId`].
+    pub element_labels: BTreeMap<u64, String>,
 }
 
 impl Model {
+    /// How messages name a node: `node Mast-1.13` (internal 2013) for a node copied from a
+    /// part, else `node 13`.
+    pub fn node_name(&self, id: NodeId) -> String {
+        match self.node_labels.get(&id.0) {
+            Some(l) => format!("node {l}"),
+            None => id.to_string(),
+        }
+    }
+
+    /// How messages name an element, as [`Model::node_name`].
+    pub fn element_name(&self, id: ElementId) -> String {
+        match self.element_labels.get(&id.0) {
+            Some(l) => format!("element {l}"),
+            None => id.to_string(),
+        }
+    }
+
     /// Index of the node with user id `id`.
     pub fn node_index(&self, id: u64) -> Option<NodeIdx> {
         self.nodes.iter().position(|n| n.id.0 == id)
@@ -568,7 +590,9 @@ impl Model {
     /// so `"100:200"` names GRIDs 100 to 200). `None` when there is no such set, or no node in
     /// the range.
     pub fn node_set(&self, name: &str) -> Option<std::borrow::Cow<'_, [NodeIdx]>> {
-        if let Some(set) = self.nsets.get(name) {
+        // Sets are stored by upper-case name (`.inp` names are case-insensitive): `Mast-1.Base`
+        // is set MAST-1.BASE.
+        if let Some(set) = self.nsets.get(name).or_else(|| self.nsets.get(&name.to_uppercase())) {
             return Some(std::borrow::Cow::Borrowed(set.as_slice()));
         }
         let (a, b) = name.split_once(':')?;

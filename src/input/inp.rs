@@ -74,12 +74,19 @@
 //! - `*EQUATION` (any number of terms, node sets as terms, the first term dependent),
 //!   `*SURFACE, TYPE=NODE` and `*COUPLING` + `*KINEMATIC` (DOF lines) or `*DISTRIBUTING`
 //!   (uniform weights, RBE3-like) become exact constraint equations (`Model::equations`).
+//! - **Parts:** `*PART` .. `*END PART` (mesh, sets, sections, masses, springs, node
+//!   surfaces), `*ASSEMBLY` .. `*END ASSEMBLY`, `*INSTANCE, NAME=, PART=` (translation line,
+//!   rotation line: axis points a, b and the angle in degrees, applied after the translation)
+//!   .. `*END INSTANCE`; flattened once (`flatten.rs`): each instance its own copy, internal
+//!   ids, labels `Mast-1.13` kept in `Model::node_labels`, sets `MAST-1.BASE`, and
+//!   `Mast-1.13`/`Mast-1.Base`/`INSTANCE=` references at assembly and model level.
 //! - Output requests are skipped silently; loads, damping, other procedures and properties
 //!   whose users are refused are skipped with a warning; keywords whose omission would change
-//!   the mechanics (`*TRANSFORM`, `*TIE`, couplings on element surfaces, parts and assemblies,
+//!   the mechanics (`*TRANSFORM`, `*TIE`, couplings on element surfaces,
 //!   `*MODEL CHANGE`, `*CHANGE …`, …) are errors, and so is any keyword deckspec does not know.
 
 mod deck;
+mod flatten;
 mod keywords;
 mod lexer;
 mod resolve;
@@ -109,7 +116,8 @@ pub fn read_inp_files(path: &Path) -> InpRead {
 pub fn read_inp_with(path: &Path, preread: Preread) -> InpRead {
     let (mut lexer, opened) = lexer::Lexer::open(path, preread);
     let model = opened.and_then(|()| {
-        let deck = deck::read_deck(&mut lexer)?;
+        let mut deck = deck::read_deck(&mut lexer)?;
+        flatten::flatten(&mut deck)?;
         resolve::resolve(deck, &lexer.root)
     });
     InpRead { model, files: lexer.files, unreadable: lexer.unreadable }
@@ -119,6 +127,7 @@ pub fn read_inp_with(path: &Path, preread: Preread) -> InpRead {
 /// relative to the current directory.
 pub fn parse_inp_str(text: &str, file_name: &str) -> Result<Model, ModelError> {
     let mut lexer = lexer::Lexer::from_text(text, file_name);
-    let deck = deck::read_deck(&mut lexer)?;
+    let mut deck = deck::read_deck(&mut lexer)?;
+    flatten::flatten(&mut deck)?;
     resolve::resolve(deck, &lexer.root)
 }

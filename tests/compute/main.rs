@@ -24,6 +24,7 @@ mod import_nastran;
 mod inp_coupling;
 mod inp_equation;
 mod inp_errors;
+mod inp_parts;
 mod inp_reader;
 mod inp_solid;
 mod inp_spellings;

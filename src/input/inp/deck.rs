@@ -8,6 +8,7 @@
 //! last field: a field deckspec does not read is an error at its file:line:col.
 
 mod lines;
+mod parts;
 mod raw;
 mod sections;
 mod steps;
@@ -57,6 +58,8 @@ enum Block {
     Coupling(RawCoupling),
     /// Keywords whose data lines are read together when the block ends.
     Collect(Keyword, Vec<DataLine>),
+    /// `*INSTANCE`: its translation and rotation lines.
+    Instance,
 }
 
 /// The reading state of the first pass.
@@ -82,6 +85,13 @@ struct Reader {
     skipped_after: Option<(SourceLoc, usize)>,
     /// A `*COUPLING` waiting for its `*KINEMATIC` or `*DISTRIBUTING`.
     coupling: Option<(Field, Field, SourceLoc)>,
+    /// The `*PART` being read (its records go to a deck of their own).
+    part: Option<parts::OpenPart>,
+    /// Inside `*ASSEMBLY` (its line), and the assembly once ended.
+    assembly: Option<SourceLoc>,
+    assembly_ended: Option<SourceLoc>,
+    /// The `*INSTANCE` being read.
+    instance: Option<RawInstance>,
 }
 
 /// Reads every card of `lexer` into a [`Deck`].
@@ -98,6 +108,10 @@ pub(crate) fn read_deck(lexer: &mut Lexer) -> Result<Deck, ModelError> {
         after_frequency: None,
         skipped_after: None,
         coupling: None,
+        part: None,
+        assembly: None,
+        assembly_ended: None,
+        instance: None,
     };
     while let Some(card) = lexer.next_card()? {
         match card {
@@ -112,6 +126,7 @@ pub(crate) fn read_deck(lexer: &mut Lexer) -> Result<Deck, ModelError> {
     if let Some((_, _, loc)) = &r.coupling {
         return Err(coupling_alone(loc));
     }
+    r.structure_end()?;
     if lexer.counts.keywords == 0 {
         let c = lexer.counts;
         let msg = if c.lines == 0 && c.comments == 0 {
@@ -238,6 +253,9 @@ impl Reader {
         if self.after_frequency.is_some() && !self.after_frequency_keyword(&kw)? {
             return Ok(());
         }
+        if self.structure_keyword(&kw)? {
+            return Ok(());
+        }
         let name = kw.name.clone();
         if let Some((_, _, loc)) = &self.coupling {
             if name != "KINEMATIC" && name != "DISTRIBUTING" {
@@ -333,12 +351,24 @@ impl Reader {
                 let node = name == "NSET";
                 // UNSORTED keeps the order of the members, INTERNAL hides the set in Abaqus/CAE:
                 // neither changes which nodes or elements a set holds.
-                check_params(&kw, &[&name, "GENERATE"], &["UNSORTED", "INTERNAL"])?;
+                check_params(&kw, &[&name, "GENERATE", "INSTANCE"], &["UNSORTED", "INTERNAL"])?;
                 let set = normalise(&kw.required(&name)?.text);
+                let instance = kw.optional("INSTANCE").map(upper);
+                if let (Some(i), Some(p)) = (&instance, &self.part) {
+                    return Err(err_at(
+                        i,
+                        &kw.entity(),
+                        format!(
+                            "INSTANCE= names an instance of the assembly; inside part {} (at {}) the \
+                             members are the part's own",
+                            p.written, p.loc
+                        ),
+                    ));
+                }
                 if node && kw.param("UNSORTED").is_some() {
                     self.deck.unsorted_sets.insert(set.clone());
                 }
-                self.deck.set_ops.push(SetOp::Set { node, name: set, entries: Vec::new() });
+                self.deck.set_ops.push(SetOp::Set { node, name: set, entries: Vec::new(), instance });
                 if kw.param("GENERATE").is_some() {
                     self.block = Block::Collect(kw, Vec::new());
                 } else {
@@ -605,6 +635,7 @@ impl Reader {
                 Ok(())
             }
             Block::Stress => self.stress(&line),
+            Block::Instance => self.instance_line(&line),
         }
     }
 

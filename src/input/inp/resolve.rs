@@ -22,13 +22,28 @@ use properties::{elset_members, masses_and_springs, section};
 /// Relative tolerance (× model size) under which two points count as coincident.
 pub const COINCIDENT_REL_TOL: f64 = 1e-9;
 
+/// `element Mast-1.9` for an element copied from a part, else `element 9` (messages).
+fn element_name(labels: &std::collections::BTreeMap<u64, String>, id: crate::model::ElementId) -> String {
+    labels.get(&id.0).map_or_else(|| id.to_string(), |l| format!("element {l}"))
+}
+
+/// Likewise for nodes.
+fn node_name(labels: &std::collections::BTreeMap<u64, String>, id: crate::model::NodeId) -> String {
+    labels.get(&id.0).map_or_else(|| id.to_string(), |l| format!("node {l}"))
+}
+
 fn err(loc: &SourceLoc, entity: impl Into<String>, msg: impl Into<String>) -> ModelError {
     ModelError::new(Some(loc), Some(entity.into()), msg)
 }
 
 /// Builds the model from the deck.
 pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
-    let mut model = Model { warnings: std::mem::take(&mut deck.warnings), ..Model::default() };
+    let mut model = Model {
+        warnings: std::mem::take(&mut deck.warnings),
+        node_labels: std::mem::take(&mut deck.node_labels).into_iter().collect(),
+        element_labels: std::mem::take(&mut deck.element_labels).into_iter().collect(),
+        ..Model::default()
+    };
     let node_map = nodes(&deck.nodes, &mut model)?;
     if deck.elements.is_empty() {
         let what = if deck.nodes.is_empty() {
@@ -79,7 +94,7 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
     if let Some(e) = model.elements.iter().find(|e| e.property.is_none()) {
         return Err(err(
             &e.loc,
-            e.id.to_string(),
+            element_name(&model.element_labels, e.id),
             format!("no section assigns properties to this {} element", e.kind.name()),
         ));
     }
@@ -137,7 +152,7 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
             if !matches!(el.kind, ElementType::T3D2 | ElementType::B31 | ElementType::B33) {
                 return Err(err(
                     &st.loc,
-                    el.id.to_string(),
+                    element_name(&model.element_labels, el.id),
                     format!(
                         "initial stress is read only for truss and beam elements, not {}",
                         el.kind.name()
@@ -160,7 +175,7 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
             Some(s) => {
                 return Err(err(
                     &el.loc,
-                    el.id.to_string(),
+                    element_name(&model.element_labels, el.id),
                     format!(
                         "cable (material {mat} has *NO COMPRESSION) has initial stress S11 = {s} <= 0; \
                          a cable must be in tension"
@@ -179,7 +194,7 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
                 });
                 return Err(err(
                     &el.loc,
-                    el.id.to_string(),
+                    element_name(&model.element_labels, el.id),
                     format!(
                         "cable (material {mat} has *NO COMPRESSION) needs a pretension: give \
                          *INITIAL CONDITIONS, TYPE=STRESS with S11 > 0{why}"

@@ -6,6 +6,7 @@ pub(crate) use crate::model::FrequencyBand;
 use crate::model::{Diagnostic, Dof, ElementType, LinkKind, SectionShape, SourceLoc};
 
 /// A node as read.
+#[derive(Clone)]
 pub(crate) struct RawNode {
     pub id: u64,
     pub xyz: [f64; 3],
@@ -13,6 +14,7 @@ pub(crate) struct RawNode {
 }
 
 /// An element as read, nodes by id.
+#[derive(Clone)]
 pub(crate) struct RawElement {
     pub id: u64,
     pub kind: ElementType,
@@ -21,6 +23,7 @@ pub(crate) struct RawElement {
 }
 
 /// One entry of a `*NSET`/`*ELSET` data line.
+#[derive(Clone)]
 pub(crate) enum SetEntry {
     Id(u64, SourceLoc),
     /// Another set, upper-case name.
@@ -35,13 +38,15 @@ pub(crate) enum SetEntry {
 }
 
 /// Set definitions in source order (a set may name sets defined before it).
+#[derive(Clone)]
 pub(crate) enum SetOp {
     /// `*NODE, NSET=`: the raw nodes `range` join the set.
     NodeBlock { set: String, range: std::ops::Range<usize> },
     /// `*ELEMENT, ELSET=`.
     ElementBlock { set: String, range: std::ops::Range<usize> },
-    /// `*NSET` (`node == true`) or `*ELSET`.
-    Set { node: bool, name: String, entries: Vec<SetEntry> },
+    /// `*NSET` (`node == true`) or `*ELSET`; `instance`: its `INSTANCE=` (the members are
+    /// that instance's ids and sets).
+    Set { node: bool, name: String, entries: Vec<SetEntry>, instance: Option<Field> },
 }
 
 /// A value with where it was written.
@@ -59,6 +64,7 @@ pub(crate) struct RawMaterial {
 }
 
 /// What a section keyword says, beyond its element set and material.
+#[derive(Clone)]
 pub(crate) enum SectionData {
     Beam {
         shape: SectionShape,
@@ -76,6 +82,7 @@ pub(crate) enum SectionData {
 }
 
 /// `*BEAM SECTION`, `*BEAM GENERAL SECTION`, `*SOLID SECTION`, `*SHELL SECTION`.
+#[derive(Clone)]
 pub(crate) struct RawSection {
     /// `*BEAM SECTION` etc., for messages.
     pub keyword: String,
@@ -88,6 +95,7 @@ pub(crate) struct RawSection {
 }
 
 /// `*MASS`.
+#[derive(Clone)]
 pub(crate) struct RawMass {
     pub elset: Field,
     pub loc: SourceLoc,
@@ -95,6 +103,7 @@ pub(crate) struct RawMass {
 }
 
 /// `*ROTARY INERTIA`: I11 I22 I33 I12 I13 I23.
+#[derive(Clone)]
 pub(crate) struct RawRotary {
     pub elset: Field,
     pub loc: SourceLoc,
@@ -102,6 +111,7 @@ pub(crate) struct RawRotary {
 }
 
 /// `*SPRING`: one or two DOFs and the stiffness.
+#[derive(Clone)]
 pub(crate) struct RawSpring {
     pub elset: Field,
     pub loc: SourceLoc,
@@ -110,6 +120,7 @@ pub(crate) struct RawSpring {
 }
 
 /// A node or element by id, or a set by upper-case name.
+#[derive(Clone)]
 pub(crate) enum Target {
     Id(u64, SourceLoc),
     Set(String, SourceLoc),
@@ -166,6 +177,7 @@ pub(crate) struct RawEquation {
 }
 
 /// `*SURFACE, NAME=`: a node surface's members, or an element surface (not read).
+#[derive(Clone)]
 pub(crate) struct RawSurface {
     /// Upper-case name.
     pub name: String,
@@ -223,7 +235,44 @@ pub(crate) struct Deck {
     /// Node sets declared `UNSORTED` (upper case): their written order matters where Abaqus
     /// keeps it, as terms of an `*EQUATION`.
     pub unsorted_sets: std::collections::HashSet<String>,
+    /// `*PART` .. `*END PART`: each part's own records (flattened into the model by
+    /// `flatten.rs`, one copy per instance).
+    pub parts: Vec<RawPart>,
+    /// `*INSTANCE` .. `*END INSTANCE`, in the order written.
+    pub instances: Vec<RawInstance>,
+    /// Instance-qualified names (`Mast-1.13`) of the nodes and elements copied from parts,
+    /// by internal id (filled by `flatten.rs`).
+    pub node_labels: Vec<(u64, String)>,
+    pub element_labels: Vec<(u64, String)>,
     pub warnings: Vec<Diagnostic>,
+}
+
+/// `*PART, NAME=` .. `*END PART`.
+pub(crate) struct RawPart {
+    /// Upper-case name, and as written.
+    pub name: String,
+    pub written: String,
+    pub loc: SourceLoc,
+    /// What the part holds (nodes, elements, sets, sections, masses, springs, node surfaces),
+    /// with the part's own ids and names.
+    pub deck: Deck,
+}
+
+/// `*INSTANCE, NAME=, PART=` with its optional translation and rotation lines.
+pub(crate) struct RawInstance {
+    /// Upper-case name, and as written.
+    pub name: String,
+    pub written: String,
+    /// The `PART=` value (upper case) and where it was written.
+    pub part: Field,
+    pub loc: SourceLoc,
+    /// The translation (m), applied first.
+    pub translation: [f64; 3],
+    /// The rotation: axis points a and b, angle (degrees, right-handed about a → b), applied
+    /// after the translation.
+    pub rotation: Option<([f64; 3], [f64; 3], f64)>,
+    /// Data lines read (two at most).
+    pub lines: usize,
 }
 
 /// A prescribed (non-zero) `*BOUNDARY` value inside a static step.

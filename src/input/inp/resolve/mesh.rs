@@ -16,7 +16,7 @@ pub(super) fn nodes(raw: &[RawNode], model: &mut Model) -> Result<HashMap<u64, u
             let first_loc: &SourceLoc = &raw[first].loc;
             return Err(err(
                 &n.loc,
-                format!("node {}", n.id),
+                super::node_name(&model.node_labels, NodeId(n.id)),
                 format!("duplicate id; first defined at {first_loc}"),
             ));
         }
@@ -52,11 +52,12 @@ fn coincident_nodes(model: &mut Model) {
                         if dist(&n.xyz, &m.xyz) <= tol {
                             warnings.push(Diagnostic::warning(
                                 Some(&n.loc),
-                                Some(n.id.to_string()),
+                                Some(super::node_name(&model.node_labels, n.id)),
                                 format!(
                                     "coincides with {} (at {}) within {tol:.3e} m (1e-9 × model size); the \
                                      nodes are not merged",
-                                    m.id, m.loc
+                                    super::node_name(&model.node_labels, m.id),
+                                    m.loc
                                 ),
                             ));
                             break 'search;
@@ -84,7 +85,7 @@ pub(super) fn elements(
     let tol = COINCIDENT_REL_TOL * size;
     let mut map: HashMap<u64, usize> = HashMap::with_capacity(raw.len());
     for e in raw {
-        let entity = format!("element {}", e.id);
+        let entity = super::element_name(&model.element_labels, ElementId(e.id));
         if let Some(&first) = map.get(&e.id) {
             let first_loc: &SourceLoc = &raw[first].loc;
             return Err(err(&e.loc, entity, format!("duplicate id; first defined at {first_loc}")));
@@ -187,7 +188,7 @@ pub(super) fn sets(
         match op {
             SetOp::NodeBlock { set, range } => add(model, true, set, &range.clone().collect::<Vec<_>>()),
             SetOp::ElementBlock { set, range } => add(model, false, set, &range.clone().collect::<Vec<_>>()),
-            SetOp::Set { node, name, entries } => {
+            SetOp::Set { node, name, entries, .. } => {
                 let (kind, map, sets): (&str, _, &BTreeMap<String, Vec<usize>>) = if *node {
                     ("node", node_map, &model.nsets)
                 } else {

@@ -35,12 +35,16 @@ fn assign(
     for &e in members {
         let el = &mut model.elements[e];
         if !allowed.contains(&el.kind) {
-            return Err(err(loc, el.id.to_string(), format!("type {} cannot take a {what}", el.kind.name())));
+            return Err(err(
+                loc,
+                super::element_name(&model.element_labels, el.id),
+                format!("type {} cannot take a {what}", el.kind.name()),
+            ));
         }
         if let Some(first) = &assigned_by[e] {
             return Err(err(
                 loc,
-                el.id.to_string(),
+                super::element_name(&model.element_labels, el.id),
                 format!("already has properties from the section at {first}; a second {what} is not allowed"),
             ));
         }
@@ -105,7 +109,7 @@ pub(super) fn section(
                 if norm(&c) <= PARALLEL_SIN_TOL * norm(&t) * norm(n1) {
                     return Err(err(
                         &el.loc,
-                        el.id.to_string(),
+                        super::element_name(&model.element_labels, el.id),
                         format!(
                             "orientation vector n1 = ({}, {}, {}) of {sent} (at {}) is parallel to the beam \
                              axis; give another n1 on the section's second data line",
@@ -158,7 +162,7 @@ pub(super) fn section(
                     {
                         return Err(err(
                             &s.loc,
-                            el.id.to_string(),
+                            super::element_name(&model.element_labels, el.id),
                             format!("type {} cannot take a {}", el.kind.name(), s.keyword),
                         ));
                     }
