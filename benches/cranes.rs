@@ -37,18 +37,22 @@ fn main() -> anyhow::Result<()> {
             let model = deckspec::project::pipeline::parse_stage(&project.model.file)?;
             let a = deckspec::project::pipeline::modes_stage(&project, &model)?;
             cold.push(t.elapsed().as_secs_f64());
-            split = Some((a.system.n(), a.modes.len(), a.timing, a.frequency_hz(0)));
+            split = Some((a.system.n(), a.modes.len(), a.timing, a.frequency_hz(0), a.modes.stats));
         }
-        if let Some((n, modes, t, f1)) = split {
+        if let Some((n, modes, t, f1, stats)) = split {
             println!(
                 "{name}: {n} free DOFs, {modes} modes, f1 = {f1:.3} Hz; cold modal solve median {:.3} s \
-                 [elements {:.3}, assemble {:.3}, factor {:.3}, Lanczos {:.3}, Sturm {:.3}]",
+                 [elements {:.3}, assemble {:.3}, factor {:.3}, Lanczos {:.3}, Sturm {:.3}]; {} block solves, \
+                 {} restarts (default tolerance {:.0e})",
                 median(cold),
                 t.elements,
                 t.assemble,
                 t.factor,
                 t.solve,
-                t.sturm
+                t.sturm,
+                stats.block_solves,
+                stats.restarts,
+                deckspec::eigen::EigenOptions::default().tol
             );
         }
 

@@ -132,7 +132,14 @@ fn main() -> anyhow::Result<()> {
     let defaults = EigenOptions::default();
     let block =
         std::env::var("DECKSPEC_SHELL_BLOCK").ok().and_then(|s| s.parse().ok()).unwrap_or(defaults.block);
-    let opts = ModalOptions { eigen: EigenOptions { modes: 30, block, ..defaults }, reference: None };
+    // DECKSPEC_SHELL_TOL overrides the Ritz residual tolerance (the strict 1e-10 of before
+    // issue #21 against the default, in alternating runs of the same binary).
+    let tol = std::env::var("DECKSPEC_SHELL_TOL").ok().and_then(|s| s.parse().ok()).unwrap_or(defaults.tol);
+    // DECKSPEC_SHELL_SUBSPACE caps the Krylov basis (thick restarts beyond it; issue #21 lever 3).
+    let subspace =
+        std::env::var("DECKSPEC_SHELL_SUBSPACE").ok().and_then(|s| s.parse().ok()).or(defaults.subspace);
+    let opts =
+        ModalOptions { eigen: EigenOptions { modes: 30, block, tol, subspace, ..defaults }, reference: None };
     let (mut totals, mut assemble, mut factor, mut solve, mut eig) = (vec![], vec![], vec![], vec![], vec![]);
     let (mut op, mut orth, mut ritz) = (vec![], vec![], vec![]);
     let mut last = None;
@@ -170,7 +177,7 @@ fn main() -> anyhow::Result<()> {
     println!(
         "medians over {} runs: elements + assembly {:.3} s, factor {:.3} s, Lanczos {:.3} s (block solves {:.3} s, \
          orthogonalisation {:.3} s, Rayleigh–Ritz and restarts {:.3} s); {} block solves ({} with a second \
-         Gram–Schmidt pass), {} restarts",
+         Gram–Schmidt pass), {} restarts, tolerance {tol:.0e}, subspace {subspace:?}",
         totals.len(),
         median(assemble),
         median(factor),

@@ -41,6 +41,18 @@ pub use quality::{
 
 use crate::assembly::{SystemMatrices, sym_upper_diagonal};
 
+/// The default Ritz residual tolerance ([`EigenOptions::tol`]): still the strict 1e-10.
+/// Issue #21 lever 1 measured a looser one (`tests/app/eigen_tolerance.rs`, numbers in
+/// `assets/manual/solver.md`): [`CANDIDATE_TOL`] keeps a 0.1 %-sensitive close-mode CQC case
+/// within 3.1e-7 of 1e-10 with 11 instead of 13 block solves, but on the b570 crane some loose
+/// tolerances push modes 26–30 above the K-residual target [`RESIDUAL_LIMIT`] (a note in the
+/// run), so the default is not changed until the study of the sample cranes is complete.
+pub const DEFAULT_TOL: f64 = 1e-10;
+
+/// The looser tolerance under study (issue #21, lever 1); reachable as `EigenOptions::tol`
+/// and `deckspec modes --tol 1e-8`.
+pub const CANDIDATE_TOL: f64 = 1e-8;
+
 /// Options of the eigen solve.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EigenOptions {
@@ -55,7 +67,8 @@ pub struct EigenOptions {
     /// which the orthogonalisation pays for quadratically; 3 needs more solves than it saves
     /// (benches `modal`, `shell`).
     pub block: usize,
-    /// Relative residual tolerance of the shift-inverted Ritz pairs.
+    /// Relative residual tolerance of the shift-inverted Ritz pairs, ‖Op u − θu‖_M / θ, in
+    /// (0, 1e-4]: [`DEFAULT_TOL`] (1e-10) by default.
     pub tol: f64,
     /// Largest model solved densely.
     pub dense_limit: usize,
@@ -80,7 +93,7 @@ impl Default for EigenOptions {
             modes: 30,
             shift: None,
             block: 4,
-            tol: 1e-10,
+            tol: DEFAULT_TOL,
             dense_limit: 240,
             subspace: None,
             sturm_check: true,
@@ -161,6 +174,10 @@ pub fn solve_with_progress(
 ) -> Result<ModeSet, EigenError> {
     if opts.modes == 0 {
         return Err(EigenError::NoModes);
+    }
+    // written to refuse NaN as well
+    if !(opts.tol > 0.0 && opts.tol <= RESIDUAL_MAX) {
+        return Err(EigenError::Tolerance { tol: opts.tol });
     }
     let n = sys.n();
     for (matrix, a) in [("K", &sys.k), ("M", &sys.m)] {
@@ -391,6 +408,22 @@ mod tests {
             k: SparseColMat::try_new_from_triplets(n, n, &k).expect("K"),
             m: SparseColMat::try_new_from_triplets(n, n, &m).expect("M"),
         }
+    }
+
+    #[test]
+    fn a_tolerance_out_of_range_is_refused() {
+        let sys = diagonal_system(4);
+        for tol in [0.0, -1e-8, 1e-3, f64::NAN] {
+            let err = solve(&sys, &EigenOptions { tol, ..EigenOptions::default() }).expect_err("refused");
+            assert_eq!(
+                err.to_string(),
+                format!(
+                    "the Lanczos residual tolerance {tol:e} is not in (0, 1e-4]: give a positive value such as \
+                     1e-10 (the default) or 1e-8"
+                )
+            );
+        }
+        assert!(solve(&sys, &EigenOptions { modes: 2, tol: 1e-4, ..EigenOptions::default() }).is_ok());
     }
 
     #[test]

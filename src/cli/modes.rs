@@ -31,6 +31,10 @@ pub struct ModesArgs {
     /// Lumped instead of consistent mass matrices.
     #[arg(long)]
     pub lumped: bool,
+    /// Relative residual tolerance of the Lanczos Ritz pairs, in (0, 1e-4] (default 1e-10;
+    /// 1e-8 saves a few Lanczos blocks).
+    #[arg(long)]
+    pub tol: Option<f64>,
     /// Also write the assembled K and M (free DOFs, upper triangle) as Matrix Market files
     /// K.mtx and M.mtx into this folder.
     #[arg(long, value_name = "DIR")]
@@ -87,6 +91,7 @@ pub fn analyse(
     path: &Path,
     modes: Option<usize>,
     lumped: bool,
+    tol: Option<f64>,
 ) -> anyhow::Result<(ModalAnalysis, Option<MeshQuality>, Option<StaticSummary>)> {
     // Progress on stderr (stdout holds the table or the JSON): a large model or many modes
     // take minutes, and the memory estimate comes before the factorisation.
@@ -96,8 +101,12 @@ pub fn analyse(
     if lumped {
         model.mass_formulation = MassFormulation::Lumped;
     }
-    let eigen =
-        EigenOptions { modes: modes.or(model.modes_requested).unwrap_or(30), ..EigenOptions::default() };
+    let defaults = EigenOptions::default();
+    let eigen = EigenOptions {
+        modes: modes.or(model.modes_requested).unwrap_or(30),
+        tol: tol.unwrap_or(defaults.tol),
+        ..defaults
+    };
     let opts = ModalOptions { eigen, reference: None };
     let (analysis, summary) = match &model.preload {
         Some(case) => {
@@ -111,7 +120,7 @@ pub fn analyse(
 
 /// Runs the command.
 pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
-    let (analysis, quality, preload) = analyse(&args.model, args.modes, args.lumped)?;
+    let (analysis, quality, preload) = analyse(&args.model, args.modes, args.lumped, args.tol)?;
     if let Some(file) = &args.export_basis {
         deckspec::input::modal::basis::export_model_basis(
             &args.model,

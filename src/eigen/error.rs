@@ -17,6 +17,11 @@ pub enum EigenError {
     MissedModes { found: usize, count: usize, limit_hz: f64 },
     #[error("no mode requested")]
     NoModes,
+    #[error(
+        "the Lanczos residual tolerance {tol:e} is not in (0, 1e-4]: give a positive value such as 1e-10 (the \
+         default) or 1e-8"
+    )]
+    Tolerance { tol: f64 },
     #[error("no mode in the frequency band {band} (*FREQUENCY): {below} mode(s) lie below it and none in it")]
     EmptyBand { band: String, below: usize },
     #[error("the Sturm count at the band bound {limit_hz:.6} Hz could not be made (LDLᵀ pivot breakdown)")]

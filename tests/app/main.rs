@@ -5,6 +5,7 @@
 mod common;
 
 mod base_point;
+mod eigen_tolerance;
 mod export;
 mod mode_cache_trust;
 mod model_files;
