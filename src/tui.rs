@@ -9,6 +9,7 @@
 pub mod action;
 pub mod app;
 pub mod effects;
+pub mod format;
 pub mod keymap;
 pub mod runtime;
 pub mod screens;

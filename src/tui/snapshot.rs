@@ -14,7 +14,7 @@ use crate::response::Stat;
 use crate::response::critical::CriticalEntry;
 use crate::response::damping::Damping;
 use crate::response::frf::{h_abs2, h_abs2_integral};
-use crate::tui::widgets::log_bounds;
+use crate::tui::format::log_bounds;
 
 pub mod longterm;
 pub mod sweep;

@@ -9,8 +9,8 @@ use crate::plot::longterm::{DamageGrid, ExceedanceCurve};
 use crate::plot::sweep::GridAxis;
 use crate::project::longterm::LongTermResult;
 use crate::report::longterm::{FatigueRow, damage_grid, exceedance_curve, fatigue_rows};
+use crate::tui::format::log_bounds;
 use crate::tui::snapshot::sweep::{AxisView, SweepLayer};
-use crate::tui::widgets::log_bounds;
 
 /// One output of a set as the screen shows it.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,7 +5,7 @@
 use crate::plot::SweepGrid;
 use crate::plot::sweep::GridAxis;
 use crate::project::sweep::{DesignPoint, SweepAxis, SweepResult};
-use crate::tui::widgets::num;
+use crate::tui::format::num;
 
 /// Shade levels of the heat map (the legend's rows).
 pub const SWEEP_LEVELS: usize = 5;
