@@ -2,24 +2,23 @@
 //! shows, derived once from a [`RunResult`] (and the project file's editable values) when a
 //! result arrives. Drawing never computes anything beyond placing these on the screen.
 
-use std::f64::consts::PI;
 use std::sync::Arc;
 
-use crate::model::{Dof, ElementType};
-use crate::plot::{PlotError, Scale};
 use crate::project::file::{CaseKind, Project};
 use crate::project::pipeline::{Excitation, OutputReport, RunResult, StageCounters, StageTimings};
-use crate::report::{self, FigureContext};
+use crate::report::FigureContext;
 use crate::response::Stat;
 use crate::response::critical::CriticalEntry;
-use crate::response::damping::Damping;
-use crate::response::frf::{h_abs2, h_abs2_integral};
-use crate::tui::format::log_bounds;
 
+mod curves;
 pub mod longterm;
+mod structure;
 pub mod sweep;
 pub use longterm::LongTermView;
 pub use sweep::SweepView;
+
+use curves::{curves, damping_text, psd_curve};
+use structure::{mode_rows, model_view};
 
 /// The wireframe of the model and its mode shapes.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -230,235 +229,6 @@ pub struct ProjectSnapshot {
 pub struct ExportSource {
     pub project: Project,
     pub run: RunResult,
-}
-
-fn wireframe(result: &RunResult) -> Wireframe {
-    let model = &result.artefacts.model;
-    let analysis = &result.artefacts.analysis;
-    if let Some(imported) = &result.artefacts.imported {
-        // imported modes: the file's node table (coordinates from the model where it has none)
-        let with = (!model.nodes.is_empty()).then_some(&**model);
-        return match report::imported_geometry(imported, with) {
-            Ok(g) => framed(g.nodes, g.edges, g.points, g.shapes, g.notes),
-            Err(why) => framed(Vec::new(), Vec::new(), Vec::new(), Vec::new(), vec![why]),
-        };
-    }
-    let nodes: Vec<[f64; 3]> = model.nodes.iter().map(|n| n.xyz).collect();
-    let (edges, points) = report::element_edges(model);
-    let phi = &analysis.modes.phi;
-    let shapes = (0..analysis.modes.len())
-        .map(|j| {
-            (0..nodes.len())
-                .map(|n| {
-                    std::array::from_fn(|k| {
-                        analysis.topology.free_index(n, Dof::ALL[k]).map_or(0.0, |i| phi[(i, j)])
-                    })
-                })
-                .collect()
-        })
-        .collect();
-    framed(nodes, edges, points, shapes, Vec::new())
-}
-
-/// The wireframe of `nodes`: its bounding box, and the shapes scaled so the largest
-/// translation of each is 1.
-fn framed(
-    nodes: Vec<[f64; 3]>,
-    edges: Vec<(usize, usize)>,
-    points: Vec<usize>,
-    mut shapes: Vec<Vec<[f64; 3]>>,
-    notes: Vec<String>,
-) -> Wireframe {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for p in &nodes {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    let (center, size) = if nodes.is_empty() {
-        ([0.0; 3], 1.0)
-    } else {
-        (std::array::from_fn(|k| 0.5 * (lo[k] + hi[k])), (0..3).map(|k| hi[k] - lo[k]).fold(1e-3, f64::max))
-    };
-    for s in &mut shapes {
-        let big = s.iter().map(|u| u.iter().map(|x| x * x).sum::<f64>()).fold(0.0, f64::max).sqrt();
-        if big > 0.0 {
-            for u in s.iter_mut() {
-                for x in u.iter_mut() {
-                    *x /= big;
-                }
-            }
-        }
-    }
-    Wireframe { nodes, edges, points, shapes, center, size, notes }
-}
-
-fn model_view(result: &RunResult) -> ModelView {
-    let model = &result.artefacts.model;
-    let analysis = &result.artefacts.analysis;
-    let kinds = [
-        ElementType::B31,
-        ElementType::B33,
-        ElementType::T3D2,
-        ElementType::S4,
-        ElementType::S4R,
-        ElementType::S3,
-        ElementType::Mass,
-        ElementType::Spring1,
-        ElementType::Spring2,
-        ElementType::S8R,
-        ElementType::S8,
-        ElementType::S6,
-        ElementType::B32,
-        ElementType::B32R,
-        ElementType::SpringA,
-    ]
-    .into_iter()
-    .chain(crate::element::solid::TYPES);
-    let elements = kinds
-        .map(|k| (k.name(), model.elements.iter().filter(|e| e.kind == k).count()))
-        .filter(|(_, n)| *n > 0)
-        .collect();
-    let mut supported: Vec<usize> = model.supports.iter().map(|s| s.node).collect();
-    supported.sort_unstable();
-    supported.dedup();
-    ModelView {
-        file: result.model.file.clone(),
-        nodes: result.model.nodes,
-        elements,
-        free_dofs: result.model.free_dofs,
-        total_mass: analysis.total_mass,
-        reference_point_m: result.model.reference_point_m,
-        supported_nodes: supported.len(),
-        fixed_dofs: analysis.topology.dofs.supported.len(),
-        warnings: analysis.warnings.iter().map(ToString::to_string).collect(),
-        wire: wireframe(result),
-        modes_from: result.model.modes_from.clone(),
-    }
-}
-
-fn mode_rows(result: &RunResult) -> Vec<ModeRow> {
-    let basis = &result.artefacts.basis;
-    let xi = &result.artefacts.xi;
-    let mut cum = [0.0; 6];
-    (0..basis.len())
-        .map(|r| {
-            let f = basis.omega[r] / (2.0 * PI);
-            let meff: [f64; 6] = std::array::from_fn(|k| {
-                let t = basis.total_mass[k];
-                if t > 0.0 { basis.participation[r][k].powi(2) / t } else { 0.0 }
-            });
-            for k in 0..6 {
-                cum[k] += meff[k];
-            }
-            ModeRow {
-                number: r + 1,
-                f_hz: f,
-                period_s: if f > 0.0 { 1.0 / f } else { f64::INFINITY },
-                xi: xi.get(r).copied().unwrap_or(f64::NAN),
-                gamma: basis.participation[r],
-                meff,
-                cumulative: cum,
-            }
-        })
-        .collect()
-}
-
-const DIRECTION_NAMES: [&str; 4] = ["all", "x", "y", "z"];
-
-/// The Spectra and Modes curves of PSD case `case`: figure 1's densities
-/// ([`report::overlap_curves`], the curves the PNG export draws) for all directions and each
-/// excited translation, and each mode's |H|² density on the same grid.
-fn curves(cx: &FigureContext, case: usize) -> Result<Curves, PlotError> {
-    let basis = &cx.run.artefacts.basis;
-    let xi = &cx.run.artefacts.xi;
-    let mut directions = Vec::new();
-    let mut grid = None;
-    let mut range = (f64::INFINITY, 0.0f64);
-    for (slot, dir) in [None, Some(0), Some(1), Some(2)].into_iter().enumerate() {
-        let c = match report::overlap_curves(cx, case, dir) {
-            Ok(c) => c,
-            // A translation without excitation or without participating modes is left out.
-            Err(_) if dir.is_some() => continue,
-            Err(e) => return Err(e),
-        };
-        let (lo, hi, _) = c.range(Scale::Log10);
-        range = (range.0.min(lo), range.1.max(hi));
-        let y_max = c
-            .f_hz
-            .iter()
-            .zip(c.pe.iter().zip(&c.ps))
-            .filter(|(f, _)| (lo..=hi).contains(*f))
-            .map(|(_, (a, b))| a.max(*b))
-            .fold(0.0, f64::max);
-        directions.push(DirectionCurves {
-            direction: DIRECTION_NAMES[slot],
-            excitation: Series::new(&c.f_hz, &c.pe),
-            structure: Series::new(&c.f_hz, &c.ps),
-            common: Series::new(&c.f_hz, &c.common),
-            overlap_percent: c.result.total_percent.clone(),
-            y_max,
-        });
-        if grid.is_none() {
-            grid = Some((c.omega, c.f_hz, c.result.per_mode_percent));
-        }
-    }
-    let Some((omega, f_hz, per_mode)) = grid else {
-        return Err(PlotError::NotApplicable("no direction has a density".into()));
-    };
-    let mut mode_density = Vec::new();
-    let mut mode_y_max = Vec::new();
-    for r in 0..basis.len() {
-        let integ = h_abs2_integral(basis.omega[r], xi[r]);
-        let p: Vec<f64> =
-            omega.iter().map(|&w| 2.0 * PI * h_abs2(basis.omega[r], xi[r], w) / integ).collect();
-        mode_y_max.push(p.iter().copied().fold(0.0, f64::max));
-        mode_density.push(Series::new(&f_hz, &p));
-    }
-    Ok(Curves {
-        f_range_hz: range,
-        x_log: log_bounds(range.0.max(1e-6).log10(), range.1.max(1e-6).log10()),
-        x_lin: (0.0, range.1),
-        directions,
-        mode_density,
-        mode_y_max,
-        mode_overlap: per_mode,
-    })
-}
-
-fn psd_curve(omega: &[f64], s: &[f64]) -> Option<PsdCurve> {
-    let top = s.iter().copied().fold(0.0, f64::max);
-    if top <= 0.0 || !top.is_finite() {
-        return None;
-    }
-    // Twelve decades below the peak are enough to see every mode's peak; the frequency axis
-    // covers where the PSD is above that floor (one grid point beyond on each side).
-    let floor = top * 1e-12;
-    let above: Vec<usize> = (0..s.len()).filter(|&i| omega[i] > 0.0 && s[i] > floor).collect();
-    let (first, last) = (*above.first()?, *above.last()?);
-    let first = (first.saturating_sub(1)..=first).find(|&i| omega[i] > 0.0).unwrap_or(first);
-    let last = (last + 1).min(s.len() - 1);
-    let points: Vec<(f64, f64)> = (first..=last)
-        .map(|i| ((omega[i] / (2.0 * PI)).log10(), (2.0 * PI * s[i].max(floor)).log10()))
-        .collect();
-    let (x0, x1) = (points.first()?.0, points.last()?.0);
-    let (y0, y1) =
-        points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
-    Some(PsdCurve { points, x_range: log_bounds(x0, x1), y_range: log_bounds(y0, y1) })
-}
-
-fn damping_text(d: &Damping, mode1_xi: f64) -> (String, f64) {
-    match d {
-        Damping::Rayleigh { a, b } => (format!("Rayleigh a = {a:.4} 1/s, b = {b:.3e} s"), mode1_xi),
-        Damping::RayleighFit { f1_hz, xi1, f2_hz, xi2 } => (
-            format!("Rayleigh fit ξ {:.2} % @ {f1_hz} Hz, {:.2} % @ {f2_hz} Hz", 100.0 * xi1, 100.0 * xi2),
-            *xi1,
-        ),
-        Damping::Constant(x) => (format!("constant ξ {:.2} %", 100.0 * x), *x),
-        Damping::PerMode(v) => (format!("per mode ({} ratios)", v.len()), mode1_xi),
-    }
 }
 
 impl ProjectSnapshot {
