@@ -1,6 +1,6 @@
 //! The workbench's state types: screens, projects and their run state, the log, the editable
 //! fields, the messages in and the effects out, the view settings. The [`App`](super::App)
-//! holding them and the update function live in the parent module.
+//! holding them lives in the parent module, the update function in [`super::update`].
 
 use std::path::PathBuf;
 use std::sync::Arc;
