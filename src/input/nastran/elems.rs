@@ -80,6 +80,24 @@ pub(super) fn distinct(f: &Fields<'_>, pts: &[(usize, u64)]) -> Result<(), Model
     Ok(())
 }
 
+/// The element's `n` grids G1 … Gn in data fields 2 … n + 1: each defined, none twice.
+pub(super) fn grids(b: &Builder<'_>, f: &Fields<'_>, n: usize) -> Result<Vec<NodeIdx>, ModelError> {
+    let mut nodes = Vec::with_capacity(n);
+    let mut ids = Vec::with_capacity(n);
+    for k in 0..n {
+        let g = b.grid(f, 2 + k, &format!("G{}", k + 1))?;
+        ids.push((2 + k, f.id(2 + k, "G")?));
+        nodes.push(g.idx);
+    }
+    distinct(f, &ids)?;
+    Ok(nodes)
+}
+
+/// The refusal of element `name`'s property `pid` (field PID), a `got` where it needs a `want`.
+pub(super) fn wrong_property(f: &Fields<'_>, name: &str, want: &str, pid: u64, got: &str) -> ModelError {
+    f.err(1, "PID", format!("{name} needs a {want}, property {pid} is a {got}"))
+}
+
 pub(crate) fn read<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>) -> Result<(), ModelError> {
     line::line_elements(b, props)?;
     plate::plates(b, props)?;

@@ -2,7 +2,9 @@
 
 use nalgebra::{DMatrix, Matrix3, Vector3};
 
-use super::{Orientation, add_element, in_property_set, prop_of, read_orientation, system_dirs, vec3};
+use super::{
+    Orientation, add_element, in_property_set, prop_of, read_orientation, system_dirs, vec3, wrong_property,
+};
 use crate::element::matrix::{entries, scalar_on};
 use crate::input::nastran::build::{Builder, IdMap};
 use crate::input::nastran::props::Prop;
@@ -16,11 +18,7 @@ pub(super) fn bushes<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>) -> Result
         b.element_id(&f, eid)?;
         let (pid, p) = prop_of(&f, props, eid, None, "PBUSH")?;
         let Prop::Bush { k, .. } = p else {
-            return Err(f.err(
-                1,
-                "PID",
-                format!("CBUSH needs a PBUSH, property {pid} is a {}", p.card().name),
-            ));
+            return Err(wrong_property(&f, "CBUSH", "PBUSH", pid, &p.card().name));
         };
         let k = *k;
         let ga = b.grid(&f, 2, "GA")?;

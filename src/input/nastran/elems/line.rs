@@ -1,7 +1,9 @@
 //! Line elements: CBAR and CBEAM (with the BAROR/BEAMOR defaults, orientation and offsets),
 //! CROD, CTUBE and CONROD.
 
-use super::{Orientation, add_element, distinct, in_property_set, prop_of, read_orientation, vec3};
+use super::{
+    Orientation, add_element, distinct, in_property_set, prop_of, read_orientation, vec3, wrong_property,
+};
 use crate::input::nastran::build::{Builder, IdMap};
 use crate::input::nastran::field::{Fields, Value};
 use crate::input::nastran::lexer::Card;
@@ -107,20 +109,12 @@ pub(super) fn line_elements<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>) ->
                     Prop::Rod { mat, section, card: pc } => {
                         let want = if name == "CTUBE" { "PTUBE" } else { "PROD" };
                         if pc.name != want {
-                            return Err(f.err(
-                                1,
-                                "PID",
-                                format!("{name} needs a {want}, property {pid} is a {}", pc.name),
-                            ));
+                            return Err(wrong_property(&f, name, want, pid, &pc.name));
                         }
                         (*mat, *section, 2, Some(pid))
                     }
                     other => {
-                        return Err(f.err(
-                            1,
-                            "PID",
-                            format!("{name} needs a PROD/PTUBE, property {pid} is a {}", other.card().name),
-                        ));
+                        return Err(wrong_property(&f, name, "PROD/PTUBE", pid, &other.card().name));
                     }
                 }
             };
@@ -167,11 +161,7 @@ fn bar_or_beam<'a>(
         (true, Prop::Beam { mat, a, stations, .. }) => (*mat, *a, stations.clone()),
         (_, other) => {
             let want = if beam { "PBEAM or PBEAML" } else { "PBAR or PBARL" };
-            return Err(f.err(
-                1,
-                "PID",
-                format!("{name} needs a {want}, property {pid} is a {}", other.card().name),
-            ));
+            return Err(wrong_property(&f, name, want, pid, &other.card().name));
         }
     };
     let ga = b.grid(&f, 2, "GA")?;

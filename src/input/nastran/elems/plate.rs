@@ -1,8 +1,9 @@
 //! Shells: CQUAD4 and CTRIA3 onto S4/S3 with a PSHELL plate property, CQUAD8 and CTRIA6
 //! onto S8R/S6.
 
-use super::{add_element, distinct, in_property_set, prop_of};
+use super::{add_element, grids, in_property_set, prop_of, wrong_property};
 use crate::input::nastran::build::{Builder, IdMap};
+use crate::input::nastran::field::Fields;
 use crate::input::nastran::props::Prop;
 use crate::model::{ElementType, ModelError, PlateMass, PlateProperty, Property};
 
@@ -16,42 +17,14 @@ pub(super) fn plates<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>) -> Result
             b.element_id(&f, eid)?;
             let (pid, p) = prop_of(&f, props, eid, None, "PSHELL")?;
             let Prop::Shell(sh) = p else {
-                return Err(f.err(
-                    1,
-                    "PID",
-                    format!("{name} needs a PSHELL, property {pid} is a {}", p.card().name),
-                ));
+                return Err(wrong_property(&f, name, "PSHELL", pid, &p.card().name));
             };
-            let mut nodes = Vec::with_capacity(n);
-            let mut ids = Vec::with_capacity(n);
-            for k in 0..n {
-                let g = b.grid(&f, 2 + k, ["G1", "G2", "G3", "G4"][k])?;
-                ids.push((2 + k, f.id(2 + k, "G")?));
-                nodes.push(g.idx);
-            }
-            distinct(&f, &ids)?;
+            let nodes = grids(b, &f, n)?;
             let (zi, theta) = if n == 4 { (7, 6) } else { (6, 5) };
             let _ = theta; // THETA/MCID: material orientation, no effect on an isotropic MAT1
             let zoffs = f.real_or(zi, "ZOFFS", 0.0)?;
             let tflag = f.int_or(10, "TFLAG", 0)?;
-            for k in 0..n {
-                let i = 11 + k;
-                let tname = ["T1", "T2", "T3", "T4"][k];
-                if let Some(t) = f.real_opt(i, tname)? {
-                    let same =
-                        if tflag == 1 { (t - 1.0).abs() <= 1e-9 } else { (t - sh.t).abs() <= 1e-9 * sh.t };
-                    if !same {
-                        return Err(f.err(
-                            i,
-                            &format!("T{}", k + 1),
-                            format!(
-                                "{t}: corner thicknesses other than the PSHELL's T = {} are not supported",
-                                sh.t
-                            ),
-                        ));
-                    }
-                }
-            }
+            corner_thicknesses(&f, 11, n, tflag, sh.t)?;
             if b.coupled {
                 return Err(f.card_err(format!(
                     "PARAM,COUPMASS > 0 (coupled mass) on a {name}: Nastran's coupled shell mass is not implemented (only the lumped mass, COUPMASS −1)"
@@ -95,11 +68,7 @@ pub(super) fn quadratic_plates<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>)
             b.element_id(&f, eid)?;
             let (pid, p) = prop_of(&f, props, eid, None, "PSHELL")?;
             let Prop::Shell(sh) = p else {
-                return Err(f.err(
-                    1,
-                    "PID",
-                    format!("{name} needs a PSHELL, property {pid} is a {}", p.card().name),
-                ));
+                return Err(wrong_property(&f, name, "PSHELL", pid, &p.card().name));
             };
             let corners = n / 2;
             let blank: Vec<usize> = (corners..n).filter(|&k| f.is_blank(2 + k)).collect();
@@ -114,32 +83,9 @@ pub(super) fn quadratic_plates<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>)
                     ),
                 ));
             }
-            let mut nodes = Vec::with_capacity(n);
-            let mut ids = Vec::with_capacity(n);
-            for k in 0..n {
-                let g = b.grid(&f, 2 + k, &format!("G{}", k + 1))?;
-                ids.push((2 + k, f.id(2 + k, "G")?));
-                nodes.push(g.idx);
-            }
-            distinct(&f, &ids)?;
+            let nodes = grids(b, &f, n)?;
             let tflag = f.int_or(fi, "TFLAG", 0)?;
-            for k in 0..corners {
-                let i = ti + k;
-                if let Some(t) = f.real_opt(i, &format!("T{}", k + 1))? {
-                    let same =
-                        if tflag == 1 { (t - 1.0).abs() <= 1e-9 } else { (t - sh.t).abs() <= 1e-9 * sh.t };
-                    if !same {
-                        return Err(f.err(
-                            i,
-                            &format!("T{}", k + 1),
-                            format!(
-                                "{t}: corner thicknesses other than the PSHELL's T = {} are not supported",
-                                sh.t
-                            ),
-                        ));
-                    }
-                }
-            }
+            corner_thicknesses(&f, ti, corners, tflag, sh.t)?;
             if f.real_or(zi, "ZOFFS", 0.0)? != 0.0 {
                 return Err(f.err(zi, "ZOFFS", format!("an offset on a {name} is not supported yet")));
             }
@@ -166,6 +112,35 @@ pub(super) fn quadratic_plates<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>)
             let kind = if n == 8 { ElementType::S8R } else { ElementType::S6 };
             add_element(b, &f, eid, kind, nodes, prop);
             in_property_set(b, pid);
+        }
+    }
+    Ok(())
+}
+
+/// The corner thicknesses T1 … T`corners` from field `first` on: blank, or the PSHELL's
+/// `t` (1.0 with TFLAG = 1, where they are relative to it).
+fn corner_thicknesses(
+    f: &Fields<'_>,
+    first: usize,
+    corners: usize,
+    tflag: i64,
+    t: f64,
+) -> Result<(), ModelError> {
+    let t_shell = t;
+    for k in 0..corners {
+        let i = first + k;
+        if let Some(t) = f.real_opt(i, &format!("T{}", k + 1))? {
+            let same =
+                if tflag == 1 { (t - 1.0).abs() <= 1e-9 } else { (t - t_shell).abs() <= 1e-9 * t_shell };
+            if !same {
+                return Err(f.err(
+                    i,
+                    &format!("T{}", k + 1),
+                    format!(
+                        "{t}: corner thicknesses other than the PSHELL's T = {t_shell} are not supported"
+                    ),
+                ));
+            }
         }
     }
     Ok(())

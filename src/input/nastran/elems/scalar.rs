@@ -1,6 +1,6 @@
 //! Scalar elements: CELAS1–4 springs and CMASS1–4 masses on two components.
 
-use super::{add_element, in_property_set, prop_of};
+use super::{add_element, in_property_set, prop_of, wrong_property};
 use crate::element::matrix::{entries, scalar_on};
 use crate::input::nastran::build::{Builder, IdMap, Point};
 use crate::input::nastran::field::Fields;
@@ -78,14 +78,12 @@ pub(super) fn scalar_element<'a>(
             (true, Prop::Mass { m, .. }) => (*m, Some(pid)),
             (false, Prop::Elas { k, .. }) => (*k, Some(pid)),
             (_, other) => {
-                return Err(f.err(
-                    1,
-                    "PID",
-                    format!(
-                        "{name} needs a {}, property {pid} is a {}",
-                        if mass { "PMASS" } else { "PELAS" },
-                        other.card().name
-                    ),
+                return Err(wrong_property(
+                    &f,
+                    name,
+                    if mass { "PMASS" } else { "PELAS" },
+                    pid,
+                    &other.card().name,
                 ));
             }
         }

@@ -1,6 +1,6 @@
 //! Solids: CHEXA, CPENTA, CTETRA with PSOLID, and the mid-side node order against CalculiX.
 
-use super::{add_element, distinct, in_property_set, prop_of};
+use super::{add_element, grids, in_property_set, prop_of, wrong_property};
 use crate::input::nastran::build::{Builder, IdMap};
 use crate::input::nastran::props::Prop;
 use crate::model::{ElementType, ModelError, Property};
@@ -24,11 +24,7 @@ pub(super) fn solids<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>) -> Result
             b.element_id(&f, eid)?;
             let (pid, p) = prop_of(&f, props, eid, None, "PSOLID")?;
             let Prop::Solid { mat, full, .. } = p else {
-                return Err(f.err(
-                    1,
-                    "PID",
-                    format!("{name} needs a PSOLID, property {pid} is a {}", p.card().name),
-                ));
+                return Err(wrong_property(&f, name, "PSOLID", pid, &p.card().name));
             };
             f.none_after(2 + all, &format!("field after G{all}"))?;
             let given: Vec<usize> = (corners..all).filter(|&k| !f.is_blank(2 + k)).collect();
@@ -50,14 +46,7 @@ pub(super) fn solids<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>) -> Result
                     ),
                 ));
             };
-            let mut idx = Vec::with_capacity(n);
-            let mut ids = Vec::with_capacity(n);
-            for k in 0..n {
-                let g = b.grid(&f, 2 + k, &format!("G{}", k + 1))?;
-                ids.push((2 + k, f.id(2 + k, "G")?));
-                idx.push(g.idx);
-            }
-            distinct(&f, &ids)?;
+            let idx = grids(b, &f, n)?;
             let (kind, nodes) = match (name, n) {
                 ("CHEXA", 8) => (if *full { ElementType::C3D8 } else { ElementType::C3D8I }, idx),
                 ("CHEXA", _) => (ElementType::C3D20, HEXA20_ORDER.iter().map(|&k| idx[k]).collect()),
