@@ -7,10 +7,12 @@
 //! ([`watch`]) and runs them on a worker thread ([`worker`]), sending [`LiveEvent`]s.
 
 pub mod cache;
+pub mod cancel;
 pub mod edit;
 pub mod file;
 pub mod headline;
 pub mod imported;
+pub mod key;
 pub mod live;
 pub mod longterm;
 pub mod pipeline;
@@ -21,10 +23,10 @@ pub mod text;
 pub mod watch;
 pub mod worker;
 
+pub use cancel::{Cancel, RunStop};
 pub use file::{Project, load};
 pub use live::{Live, LiveEvent, LiveOptions};
 pub use pipeline::{Pipeline, RunResult, StageCounters};
-pub use worker::{Cancel, RunStop};
 
 /// What stops a project run. The message is complete (with `file:line:col` where known).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

@@ -14,7 +14,8 @@ use serde::Serialize;
 
 use super::ProjectError;
 use super::file::{BasisSpec, OutputQuantity, OutputSpec, OutputTarget, Project, SectionComponent};
-use super::pipeline::{ModelFiles, hash_parts};
+use super::key::hash_parts;
+use super::pipeline::ModelFiles;
 use crate::input::SourceFile;
 use crate::modal::imported::{OutputRequest, ParticipationSource, Requested};
 use crate::modal::{ImportedModes, ModalBasis};

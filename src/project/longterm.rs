@@ -55,9 +55,10 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use super::ProjectError;
+use super::cancel::{Cancel, RunStop};
 use super::file::{CaseKind, CaseSpec, Ctx, Loc, OutputQuantity, OutputSpec, Project};
-use super::pipeline::{case_files, hash_parts};
-use super::worker::{Cancel, RunStop};
+use super::key::hash_parts;
+use super::pipeline::case_files;
 use crate::excitation::sea_state::ScatterDiagram;
 use crate::modal::ModalBasis;
 use crate::response::extremes::MaxOf;

@@ -14,13 +14,14 @@ use serde::Serialize;
 
 use super::ProjectError;
 use super::cache;
+use super::cancel::{Cancel, RunStop};
 use super::file::{
     CaseKind, CaseSpec, OutputQuantity, OutputSpec, OutputTarget, Project, SectionComponent, SpectrumName,
     VesselSpec,
 };
+use super::key::{hash_parts, json_bytes, parse_key};
 use super::longterm::{LongTermResult, long_term_sets};
 use super::sweep::{SweepResult, sweep_stage};
-pub use super::worker::{Cancel, RunStop};
 use crate::assembly::Topology;
 use crate::eigen::{EigenOptions, ModeSet};
 use crate::excitation::base::{AmplitudeSpectrum, DeckPsd, DesignSpectrum};
@@ -45,21 +46,6 @@ use crate::response::{RsmSummary, Stat, overlap, summarize};
 
 /// JSON schema name of a run result.
 pub const RUN_SCHEMA: &str = "deckspec.run/1";
-
-/// A hex blake3 hash of length-prefixed parts.
-pub fn hash_parts(parts: &[&[u8]]) -> String {
-    let mut h = blake3::Hasher::new();
-    for p in parts {
-        h.update(&(p.len() as u64).to_le_bytes());
-        h.update(p);
-    }
-    h.finalize().to_hex().to_string()
-}
-
-fn json_bytes<T: Serialize>(v: &T) -> Vec<u8> {
-    // The spec types serialise infallibly (plain structs, enums, numbers and strings).
-    serde_json::to_vec(v).unwrap_or_default()
-}
 
 /// How many times each stage actually ran (cache hits do not count).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
@@ -111,13 +97,6 @@ pub struct ModelFiles {
     pub files: Vec<crate::input::SourceFile>,
     /// Files it tried and could not open or read.
     pub unreadable: Vec<PathBuf>,
-}
-
-/// The parse key of the files a parse read: their names and the digests of their bytes.
-fn parse_key(files: &[crate::input::SourceFile]) -> String {
-    let parts: Vec<&[u8]> =
-        files.iter().flat_map(|f| [f.shown.as_bytes(), f.digest.as_bytes().as_slice()]).collect();
-    hash_parts(&parts)
 }
 
 /// Parse stage: the model.

@@ -1,9 +1,10 @@
-//! The worker side of live projects: a cheap cancellation token for [`super::Pipeline`]
-//! runs, and the worker thread that runs the pipeline of each requested project, newest
-//! request first-come, superseding a running one, and sends whole results.
+//! The worker side of live projects: the worker thread that runs the pipeline of each
+//! requested project, newest request first-come, superseding a running one, and sends whole
+//! results.
 //!
 //! Cancellation is a generation counter per project (`Arc<AtomicU64>`): a request bumps it,
-//! a run remembers the value it started with and stops at the next check once they differ.
+//! a run remembers the value it started with ([`super::cancel::Cancel`]) and stops at the
+//! next check once they differ.
 
 use std::collections::VecDeque;
 use std::path::PathBuf;
@@ -12,66 +13,11 @@ use std::sync::mpsc::Sender;
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::Instant;
 
-use super::ProjectError;
+use super::cancel::{Cancel, RunStop};
 use super::file::Project;
 use super::live::LiveEvent;
 use super::pipeline::{Pipeline, RunResult};
 use super::watch::{self, Fingerprint};
-
-/// A cancellation token: fires once the generation it watches moves past the value it was
-/// made with. Cloning is cheap; checking is one atomic load.
-#[derive(Debug, Clone)]
-pub struct Cancel {
-    generation: Option<Arc<AtomicU64>>,
-    mine: u64,
-}
-
-impl Cancel {
-    /// A token that never fires (plain [`Pipeline::run`]).
-    pub fn never() -> Self {
-        Self { generation: None, mine: 0 }
-    }
-
-    /// A token for the current value of `generation`; it fires when that value changes.
-    pub fn new(generation: Arc<AtomicU64>) -> Self {
-        let mine = generation.load(Ordering::SeqCst);
-        Self { generation: Some(generation), mine }
-    }
-
-    /// Whether a newer request has superseded this run.
-    pub fn is_cancelled(&self) -> bool {
-        self.generation.as_ref().is_some_and(|g| g.load(Ordering::SeqCst) != self.mine)
-    }
-
-    /// `Err(RunStop::Cancelled)` once cancelled (for `?` at stage boundaries and in loops).
-    pub fn check(&self) -> Result<(), RunStop> {
-        if self.is_cancelled() { Err(RunStop::Cancelled) } else { Ok(()) }
-    }
-}
-
-/// Why a cancellable run ended without a result.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum RunStop {
-    /// A newer request superseded the run.
-    Cancelled,
-    /// The run failed (input or analysis error).
-    Failed(ProjectError),
-}
-
-impl From<ProjectError> for RunStop {
-    fn from(e: ProjectError) -> Self {
-        RunStop::Failed(e)
-    }
-}
-
-impl std::fmt::Display for RunStop {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            RunStop::Cancelled => f.write_str("run cancelled (superseded by a newer request)"),
-            RunStop::Failed(e) => e.fmt(f),
-        }
-    }
-}
 
 /// One watched project: its folder, cancellation generation and what the watcher and the
 /// worker know of its input files.
