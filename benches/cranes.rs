@@ -10,7 +10,8 @@
 use std::path::Path;
 use std::time::Instant;
 
-use deckspec::project::{Pipeline, load};
+use deckspec::input::Preread;
+use deckspec::project::{Pipeline, StageCounters, load};
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -34,8 +35,15 @@ fn main() -> anyhow::Result<()> {
         let mut split = None;
         for _ in 0..3 {
             let t = Instant::now();
-            let model = deckspec::project::pipeline::parse_stage(&project.model.file)?;
-            let a = deckspec::project::pipeline::modes_stage(&project, &model)?;
+            let model =
+                deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model?;
+            let a = deckspec::project::stage::modes_stage(
+                &project,
+                &model,
+                &mut None,
+                &mut StageCounters::default(),
+                &|_| {},
+            )?;
             cold.push(t.elapsed().as_secs_f64());
             split = Some((a.system.n(), a.modes.len(), a.timing, a.frequency_hz(0)));
         }

@@ -15,9 +15,11 @@
 use std::path::Path;
 use std::time::Instant;
 
-use deckspec::project::pipeline::{
-    ModesSource, analysis_from_modes, basis_stage_with_limits, case_files, damping_ratios, excitation_stage,
-    parse_stage, response_stage_with_limits,
+use deckspec::input::Preread;
+use deckspec::project::result::ModesSource;
+use deckspec::project::stage::excitation::case_files;
+use deckspec::project::stage::{
+    analysis_from_modes, basis_stage, damping_ratios, excitation_stage, parse_stage, response_stage,
 };
 use deckspec::project::{Pipeline, cache, load};
 
@@ -130,8 +132,8 @@ fn main() -> anyhow::Result<()> {
     {
         let project = load(dir)?;
         let t_load = time_ms(&mut || drop(load(dir)));
-        let t_parse = time_ms(&mut || drop(parse_stage(&project.model.file)));
-        let model = parse_stage(&project.model.file)?;
+        let t_parse = time_ms(&mut || drop(parse_stage(&project.model.file, Preread::default())));
+        let model = parse_stage(&project.model.file, Preread::default()).model?;
         let key = std::fs::read_dir(dir.join(".deckspec"))?
             .filter_map(Result::ok)
             .map(|e| e.file_name().to_string_lossy().into_owned())
@@ -142,8 +144,8 @@ fn main() -> anyhow::Result<()> {
         let modes = cache::load(&cache_dir, &key).map_err(|e| anyhow::anyhow!("{e:?}"))?;
         let t_around = time_ms(&mut || drop(analysis_from_modes(&project, &model, modes.clone())));
         let analysis = analysis_from_modes(&project, &model, modes)?;
-        let t_basis = time_ms(&mut || drop(basis_stage_with_limits(&project, &model, &analysis)));
-        let (basis, limits) = basis_stage_with_limits(&project, &model, &analysis)?;
+        let t_basis = time_ms(&mut || drop(basis_stage(&project, &model, &analysis)));
+        let (basis, limits) = basis_stage(&project, &model, &analysis)?;
         let xi = damping_ratios(&project, &basis)?;
         let files: Vec<_> = project.cases.iter().map(case_files).collect::<Result<_, _>>()?;
         let t_exc = time_ms(&mut || {
@@ -159,7 +161,7 @@ fn main() -> anyhow::Result<()> {
             .collect::<Result<_, _>>()?;
         let t_resp = time_ms(&mut || {
             for (c, e) in project.cases.iter().zip(&excs) {
-                drop(response_stage_with_limits(&project, c, &basis, e, &limits, &xi));
+                drop(response_stage(&project, c, &basis, e, &limits, &xi));
             }
         });
         let t_json = time_ms(&mut || drop(serde_json::to_string_pretty(&r)));

@@ -76,13 +76,17 @@ fn main() -> anyhow::Result<()> {
 
     // The per-point cost before the sweep shared work: each point as a whole case (its own
     // deck kernel, grid-convergence check and output overlaps), on 10 of the points.
+    use deckspec::input::Preread;
+    use deckspec::project::StageCounters;
     use deckspec::project::file::CaseKind;
-    use deckspec::project::pipeline::{
-        basis_stage, case_files, excitation_stage, modes_stage, parse_stage, response_stage,
+    use deckspec::project::stage::excitation::case_files;
+    use deckspec::project::stage::{
+        basis_stage, damping_ratios, excitation_stage, modes_stage, parse_stage, response_stage,
     };
-    let model = parse_stage(&project.model.file)?;
-    let analysis = modes_stage(&project, &model)?;
-    let basis = basis_stage(&project, &model, &analysis)?;
+    let model = parse_stage(&project.model.file, Preread::default()).model?;
+    let analysis = modes_stage(&project, &model, &mut None, &mut StageCounters::default(), &|_| {})?;
+    let (basis, _) = basis_stage(&project, &model, &analysis)?;
+    let xi = damping_ratios(&project, &basis)?;
     let case =
         project.cases.iter().find(|c| c.name == "design sea, beam").ok_or_else(|| anyhow::anyhow!("case"))?;
     let files = case_files(case)?;
@@ -95,7 +99,7 @@ fn main() -> anyhow::Result<()> {
         }
         let t0 = Instant::now();
         let e = excitation_stage(&project, &c, &files)?;
-        let _ = response_stage(&project, &c, &basis, &e)?;
+        let _ = response_stage(&project, &c, &basis, &e, &[], &xi)?;
         per.push(t0.elapsed().as_secs_f64());
     }
     println!(

@@ -17,7 +17,9 @@ pub mod live;
 pub mod longterm;
 pub mod pipeline;
 pub mod preload;
+pub mod result;
 pub mod seastate;
+pub mod stage;
 pub mod sweep;
 pub mod text;
 pub mod watch;
@@ -26,7 +28,9 @@ pub mod worker;
 pub use cancel::{Cancel, RunStop};
 pub use file::{Project, load};
 pub use live::{Live, LiveEvent, LiveOptions};
-pub use pipeline::{Pipeline, RunResult, StageCounters};
+pub use pipeline::Pipeline;
+pub use result::RunResult;
+pub use stage::StageCounters;
 
 /// What stops a project run. The message is complete (with `file:line:col` where known).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use deckspec::project::longterm::LongTermResult;
-use deckspec::project::pipeline::{CaseResult, RsmReport, RunResult};
+use deckspec::project::result::RunResult;
+use deckspec::project::stage::response::{CaseResult, RsmReport};
 use deckspec::project::sweep::SweepResult;
 use deckspec::project::{Pipeline, ProjectError};
 use deckspec::response::critical::CriticalValue;
@@ -376,10 +377,10 @@ pub fn table(r: &RunResult) -> String {
         m.free_dofs,
         m.modes,
         match m.modes_source {
-            deckspec::project::pipeline::ModesSource::Solved => "solved",
-            deckspec::project::pipeline::ModesSource::DiskCache => "from the cache",
-            deckspec::project::pipeline::ModesSource::Memory => "in memory",
-            deckspec::project::pipeline::ModesSource::Imported => "imported",
+            deckspec::project::result::ModesSource::Solved => "solved",
+            deckspec::project::result::ModesSource::DiskCache => "from the cache",
+            deckspec::project::result::ModesSource::Memory => "in memory",
+            deckspec::project::result::ModesSource::Imported => "imported",
         },
         m.total_mass_kg
     );

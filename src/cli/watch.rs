@@ -11,7 +11,8 @@ use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use deckspec::project::headline::{WorstMax, worst_expected_max};
-use deckspec::project::pipeline::{RunResult, StageTimings};
+use deckspec::project::result::RunResult;
+use deckspec::project::stage::StageTimings;
 use deckspec::project::watch::WatchOptions;
 use deckspec::project::{Live, LiveEvent, LiveOptions, Project};
 use serde::Serialize;
@@ -49,7 +50,7 @@ struct Summary {
     overlap_percent: Option<(f64, String)>,
     /// The worst expected maximum over the cases (`deckspec::project::headline`).
     worst_expected_max: Option<WorstMax>,
-    modes_source: deckspec::project::pipeline::ModesSource,
+    modes_source: deckspec::project::result::ModesSource,
     cases: usize,
     warnings: usize,
     notices: Vec<String>,

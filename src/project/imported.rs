@@ -15,7 +15,7 @@ use serde::Serialize;
 use super::ProjectError;
 use super::file::{BasisSpec, OutputQuantity, OutputSpec, OutputTarget, Project, SectionComponent};
 use super::key::hash_parts;
-use super::pipeline::ModelFiles;
+use super::stage::parse::ModelFiles;
 use crate::input::SourceFile;
 use crate::modal::imported::{OutputRequest, ParticipationSource, Requested};
 use crate::modal::{ImportedModes, ModalBasis};
@@ -337,7 +337,7 @@ fn output_elements(front: &ImportedFront, o: &OutputSpec) -> Result<Vec<(u64, bo
     }
 }
 
-/// The output requests of one `[[output]]`, named as `super::pipeline::basis_stage` names a
+/// The output requests of one `[[output]]`, named as `super::stage::basis_stage` names a
 /// solved project's outputs (`<name> ux`, `<name> node 7 ux` for a set, `<name> Fx`,
 /// `<name> end1 My`, `<name> element 12 top sxx`, …).
 fn requests(front: &ImportedFront, o: &OutputSpec) -> Result<Vec<OutputRequest>, String> {

@@ -27,7 +27,8 @@ use std::thread::JoinHandle;
 use std::time::Duration;
 
 use super::file::Project;
-use super::pipeline::{RunResult, StageTimings};
+use super::result::RunResult;
+use super::stage::StageTimings;
 use super::watch::{self, WatchOptions};
 use super::worker::{self, Shared};
 

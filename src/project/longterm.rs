@@ -58,7 +58,7 @@ use super::ProjectError;
 use super::cancel::{Cancel, RunStop};
 use super::file::{CaseKind, CaseSpec, Ctx, Loc, OutputQuantity, OutputSpec, Project};
 use super::key::hash_parts;
-use super::pipeline::case_files;
+use super::stage::excitation::case_files;
 use crate::excitation::sea_state::ScatterDiagram;
 use crate::modal::ModalBasis;
 use crate::response::extremes::MaxOf;

@@ -37,10 +37,10 @@ use rayon::prelude::*;
 
 use super::ProjectError;
 use super::file::{CaseKind, CaseSpec, Project};
-use super::pipeline::{
-    case_vessel, clamp_warnings, sea_kernel_on, sea_request, sea_spectrum, vessel_warnings,
-    wave_fraction_warning,
+use super::stage::excitation::{
+    case_vessel, sea_kernel_on, sea_request, sea_spectrum, vessel_warnings, wave_fraction_warning,
 };
+use super::stage::response::clamp_warnings;
 use crate::excitation::base::G;
 use crate::excitation::deck::{
     DeckKernel, DeckOptions, DeckRequest, DepositTerm, support_variance, table_from_terms, wave_range,

@@ -7,7 +7,7 @@
 //!   replaces the inode, and a deleted file can come back; the folder watch sees both.
 //!   Events are matched by path against the project's files: `project.toml`, every file it
 //!   names ([`Project::referenced_files`]) and every file the model's reader opened or tried
-//!   to open in the last run ([`super::pipeline::ModelFiles`], recorded by the worker with
+//!   to open in the last run ([`super::stage::parse::ModelFiles`], recorded by the worker with
 //!   [`with_model_files`]): the same list that keyed and fed the parse, whatever the include
 //!   spelling, and kept when the model breaks. A new include is watched from the run that
 //!   first read it. A file reached through a symbolic link is watched at its target too (an
@@ -235,7 +235,7 @@ fn fingerprint_with(dir: &Path, previous: Option<&Fingerprint>, includes: &[Path
 pub fn with_model_files(
     dir: &Path,
     pre: &Fingerprint,
-    model: &super::pipeline::ModelFiles,
+    model: &super::stage::parse::ModelFiles,
 ) -> Option<(Fingerprint, bool)> {
     let mut includes: Vec<PathBuf> = Vec::new();
     for p in model.files.iter().flat_map(|f| [&f.path, &f.canonical]).chain(&model.unreadable) {

@@ -16,7 +16,8 @@ use std::time::Instant;
 use super::cancel::{Cancel, RunStop};
 use super::file::Project;
 use super::live::LiveEvent;
-use super::pipeline::{Pipeline, RunResult};
+use super::pipeline::Pipeline;
+use super::result::RunResult;
 use super::watch::{self, Fingerprint};
 
 /// One watched project: its folder, cancellation generation and what the watcher and the

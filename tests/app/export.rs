@@ -236,7 +236,7 @@ fn log_axes_report_what_they_cannot_show() {
             }
         }
         let deck_points = match &cx.run.artefacts.excitations[0].excitation {
-            deckspec::project::pipeline::Excitation::Psd(d) => d.omega.len(),
+            deckspec::project::stage::excitation::Excitation::Psd(d) => d.omega.len(),
             _ => panic!("sea case has a PSD"),
         };
         let lines = p.series.iter().filter(|s| matches!(s.kind, SeriesKind::Line { .. })).count();

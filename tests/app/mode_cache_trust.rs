@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use deckspec::project::pipeline::ModesSource;
+use deckspec::project::result::ModesSource;
 use deckspec::project::{Pipeline, RunResult, cache, load};
 
 use crate::common::tutorial_copy;

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
 
-use deckspec::project::pipeline::RunResult;
+use deckspec::project::result::RunResult;
 use deckspec::project::{Live, LiveEvent, LiveOptions, Pipeline, load};
 
 const WAIT: Duration = Duration::from_secs(20);

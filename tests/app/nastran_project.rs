@@ -8,7 +8,7 @@ use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
 
-use deckspec::project::pipeline::RunResult;
+use deckspec::project::result::RunResult;
 use deckspec::project::{Live, LiveEvent, LiveOptions, Pipeline, load};
 
 use crate::common::tutorial_copy;

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use deckspec::input::modal::NodeSelection;
-use deckspec::project::pipeline::{ModesSource, RunResult};
+use deckspec::project::result::{ModesSource, RunResult};
 use deckspec::project::{Pipeline, ProjectError};
 
 fn sample(name: &str) -> PathBuf {

@@ -8,7 +8,7 @@
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-use deckspec::project::pipeline::Excitation;
+use deckspec::project::stage::excitation::Excitation;
 use deckspec::project::{Pipeline, load};
 use deckspec::response::extremes::MaxOf;
 use deckspec::response::longterm::SECONDS_PER_YEAR;

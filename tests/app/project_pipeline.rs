@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use deckspec::project::pipeline::ModesSource;
+use deckspec::project::result::ModesSource;
 use deckspec::project::{Pipeline, ProjectError, cache, load};
 
 use crate::common::tutorial_copy;
@@ -478,7 +478,7 @@ fn check_reports_mesh_quality_and_stops_at_a_quality_error() {
 #[test]
 fn clamped_coverage_says_how_much_variance_it_adds() {
     use deckspec::excitation::base::DeckPsd;
-    use deckspec::project::pipeline::Excitation;
+    use deckspec::project::stage::excitation::Excitation;
     let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/examples/deck_psd.csv");
     let case = "\n[[case]]\nname = \"given psd\"\ndeck_psd = \"deck_psd.csv\"\nduration_h = 1\n";
     let run = |coverage: &str| {

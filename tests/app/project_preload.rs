@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 
 use deckspec::model::LoadCase;
 use deckspec::modes::{ModalOptions, analyse, analyse_prestressed};
-use deckspec::project::pipeline::ModesSource;
-use deckspec::project::{Pipeline, ProjectError, load};
+use deckspec::project::result::ModesSource;
+use deckspec::project::{Pipeline, ProjectError, StageCounters, load};
 
 use crate::common::tutorial_copy;
 
@@ -119,8 +119,15 @@ fn the_base_force_of_the_swinging_hook_is_the_rope_tension_times_its_angle() {
     let (_tmp, dir) = hang_project("preload = { gravity = [0, 0, -9.80665] }");
     let project = load(&dir).unwrap();
     let model = deckspec::input::read_model(&project.model.file).unwrap();
-    let analysis = deckspec::project::pipeline::modes_stage(&project, &model).unwrap();
-    let basis = deckspec::project::pipeline::basis_stage(&project, &model, &analysis).unwrap();
+    let analysis = deckspec::project::stage::modes_stage(
+        &project,
+        &model,
+        &mut None,
+        &mut StageCounters::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let (basis, _) = deckspec::project::stage::basis_stage(&project, &model, &analysis).unwrap();
     let fx = basis.outputs.iter().find(|o| o.name == "base Fx").expect("base Fx");
     let hook_x = analysis.topology.free_index(1, deckspec::model::Dof::Ux).expect("hook ux is free");
     let t_over_l = M * G / L;

@@ -11,7 +11,8 @@
 
 use std::path::{Path, PathBuf};
 
-use deckspec::project::{Pipeline, RunResult, load};
+use deckspec::input::Preread;
+use deckspec::project::{Pipeline, RunResult, StageCounters, load};
 use deckspec::response::rsm::cqc_coefficient;
 
 const E: f64 = 2.1e11;
@@ -158,8 +159,10 @@ fn rsm(r: &RunResult, name: &str) -> (f64, f64, f64) {
         panic!("no output {name}: {:?}", r.cases[0].outputs.iter().map(|o| &o.name).collect::<Vec<_>>())
     });
     match &o.rsm {
-        deckspec::project::pipeline::RsmReport::Value(v) => (v.srss, v.cqc, v.abs),
-        other @ deckspec::project::pipeline::RsmReport::NotApplicable { .. } => panic!("{name}: {other:?}"),
+        deckspec::project::stage::response::RsmReport::Value(v) => (v.srss, v.cqc, v.abs),
+        other @ deckspec::project::stage::response::RsmReport::NotApplicable { .. } => {
+            panic!("{name}: {other:?}")
+        }
     }
 }
 
@@ -238,9 +241,17 @@ fn quasi_static_root_forces_equal_the_inertia_resultant() {
     // −a Σm_i and the root moment −a Σm_i z_i (the beam's own 1e-5 kg/m is negligible: 1e-7).
     let (_tmp, dir) = project("");
     let project = load(&dir).expect("project");
-    let model = deckspec::project::pipeline::parse_stage(&project.model.file).expect("model");
-    let analysis = deckspec::project::pipeline::modes_stage(&project, &model).expect("modes");
-    let basis = deckspec::project::pipeline::basis_stage(&project, &model, &analysis).expect("basis");
+    let model =
+        deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model.expect("model");
+    let analysis = deckspec::project::stage::modes_stage(
+        &project,
+        &model,
+        &mut None,
+        &mut StageCounters::default(),
+        &|_| {},
+    )
+    .expect("modes");
+    let (basis, _) = deckspec::project::stage::basis_stage(&project, &model, &analysis).expect("basis");
     let a = 1.5;
     let qs = |name: &str| -> f64 {
         let o = basis.outputs.iter().find(|o| o.name == name).expect("output");
@@ -411,9 +422,17 @@ fn truss_axial_force_takes_its_stiffness_share_and_has_no_other_component() {
     // has EA/3 of the total (area 0.005 of 0.015 m², same E).
     let (_tmp, dir) = truss_project("element = 2\nquantity = \"section_force\"");
     let project = load(&dir).expect("project");
-    let model = deckspec::project::pipeline::parse_stage(&project.model.file).expect("model");
-    let analysis = deckspec::project::pipeline::modes_stage(&project, &model).expect("modes");
-    let basis = deckspec::project::pipeline::basis_stage(&project, &model, &analysis).expect("basis");
+    let model =
+        deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model.expect("model");
+    let analysis = deckspec::project::stage::modes_stage(
+        &project,
+        &model,
+        &mut None,
+        &mut StageCounters::default(),
+        &|_| {},
+    )
+    .expect("modes");
+    let (basis, _) = deckspec::project::stage::basis_stage(&project, &model, &analysis).expect("basis");
     let names: Vec<&str> = basis.outputs.iter().map(|o| o.name.as_str()).collect();
     assert_eq!(names, ["bar N"]);
     let a = 2.0;

@@ -29,7 +29,7 @@ speed_kn = 0
 duration_h = 3
 "#;
 
-fn case<'a>(r: &'a RunResult, name: &str) -> &'a deckspec::project::pipeline::CaseResult {
+fn case<'a>(r: &'a RunResult, name: &str) -> &'a deckspec::project::stage::response::CaseResult {
     r.cases.iter().find(|c| c.name == name).map(AsRef::as_ref).expect("case in the run")
 }
 
@@ -58,7 +58,7 @@ fn both_or_negligible(name: &str, a: Option<f64>, b: Option<f64>, scale: f64) {
 }
 
 /// The largest expected maximum of the case's outputs in `unit`.
-fn unit_scale(c: &deckspec::project::pipeline::CaseResult, unit: &str) -> f64 {
+fn unit_scale(c: &deckspec::project::stage::response::CaseResult, unit: &str) -> f64 {
     c.outputs
         .iter()
         .filter(|o| o.unit == unit)
@@ -99,7 +99,7 @@ heading_deg = [60, 90]
     let check = |s: &deckspec::project::sweep::SweepResult,
                  i: usize,
                  j: usize,
-                 c: &deckspec::project::pipeline::CaseResult| {
+                 c: &deckspec::project::stage::response::CaseResult| {
         let ov = s.overlap_percent[i][j].expect("overlap");
         assert!(close(ov, c.overlap_percent.value().expect("case overlap")), "overlap {ov}");
         assert_eq!(s.expected_max.len(), c.outputs.len());

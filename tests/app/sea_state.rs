@@ -6,10 +6,10 @@
 use std::path::Path;
 
 use deckspec::project::file::CaseKind;
-use deckspec::project::pipeline::{
+use deckspec::project::seastate::{Want, evaluate, state_case};
+use deckspec::project::stage::excitation::{
     case_files, case_vessel, sea_deck_psd, sea_kernel, sea_request, sea_spectrum,
 };
-use deckspec::project::seastate::{Want, evaluate, state_case};
 use deckspec::project::{Pipeline, ProjectError, load};
 use deckspec::response::grid::GridOptions;
 use deckspec::response::psd::{PsdEngine, PsdOptions};

@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, channel};
 use std::time::{Duration, Instant};
 
-use deckspec::project::pipeline::RunResult;
+use deckspec::project::result::RunResult;
 use deckspec::project::{Cancel, Live, LiveEvent, LiveOptions, Pipeline, RunStop, load};
 
 const DEBOUNCE: Duration = Duration::from_millis(150);

@@ -6,7 +6,7 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table, TableState, Wrap};
 
-use crate::project::pipeline::RsmReport;
+use crate::project::stage::response::RsmReport;
 use crate::project::text::printable;
 use crate::tui::app::App;
 use crate::tui::widgets::{block, current_case, kv, log_labels, num, pct, stat};

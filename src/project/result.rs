@@ -1,0 +1,117 @@
+//! The result of a project run (`deckspec run --format json`, schema [`RUN_SCHEMA`]) and of
+//! a check, with the artefacts behind the numbers that figures and the workbench read.
+
+use std::sync::Arc;
+
+use serde::Serialize;
+
+use super::longterm::LongTermResult;
+use super::stage::excitation::ExcitationResult;
+use super::stage::response::CaseResult;
+use super::stage::{StageCounters, StageTimings};
+use super::sweep::SweepResult;
+use crate::modal::ModalBasis;
+use crate::model::Model;
+use crate::modes::ModalAnalysis;
+
+/// JSON schema name of a run result.
+pub const RUN_SCHEMA: &str = "deckspec.run/1";
+
+/// Where the modes of a run came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModesSource {
+    Solved,
+    DiskCache,
+    Memory,
+    /// Read from `[model] basis = "FILE"` (`ModelSummary::modes_from` says where from).
+    Imported,
+}
+
+/// The model part of a run result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelSummary {
+    pub file: String,
+    pub nodes: usize,
+    pub elements: usize,
+    pub free_dofs: usize,
+    pub modes: usize,
+    pub modes_source: ModesSource,
+    pub reference_point_m: [f64; 3],
+    pub total_mass_kg: f64,
+    /// Imported modes: the file, its format, code and date, the participation factors' source.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub modes_from: Option<super::imported::ModesFrom>,
+}
+
+/// The whole result of a run (`deckspec run --format json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunResult {
+    pub schema: &'static str,
+    pub project: String,
+    pub model: ModelSummary,
+    #[serde(serialize_with = "serialize_arcs")]
+    pub cases: Vec<Arc<CaseResult>>,
+    /// Model and project diagnostics, each starting `note:` or `warning:`.
+    pub warnings: Vec<String>,
+    /// Notices (cache rebuilt, …).
+    pub notices: Vec<String>,
+    pub timings: StageTimings,
+    pub counters: StageCounters,
+    /// The `[[sweep]]` results (all sweeps, or those over the case of `--case`).
+    #[serde(serialize_with = "serialize_sweeps")]
+    pub sweeps: Vec<Arc<SweepResult>>,
+    /// The `[[long_term]]` results (all sets, or those over the case of `--case`).
+    #[serde(serialize_with = "serialize_long_terms")]
+    pub long_term: Vec<Arc<LongTermResult>>,
+    /// What the numbers were computed from (for figures and the workbench; not serialised).
+    #[serde(skip)]
+    pub artefacts: Artefacts,
+}
+
+/// The computed artefacts behind a [`RunResult`]: shared, immutable stage results that the
+/// figure builders and the workbench read (curves are derived from these, never recomputed
+/// from files).
+#[derive(Debug, Clone)]
+pub struct Artefacts {
+    pub model: Arc<Model>,
+    pub analysis: Arc<ModalAnalysis>,
+    /// Flexible modes and the `[[output]]` coefficients.
+    pub basis: Arc<ModalBasis>,
+    /// The excitation of each case of [`RunResult::cases`], in the same order.
+    pub excitations: Vec<Arc<ExcitationResult>>,
+    /// Damping ratio of each mode of `basis`.
+    pub xi: Vec<f64>,
+    /// Imported modes (`[model] basis`): the file's modes with its node table (the
+    /// workbench and the mode-shape figures draw them; `analysis` has no modes then).
+    pub imported: Option<Arc<crate::modal::ImportedModes>>,
+}
+
+/// Two artefact sets are equal when they give the same numbers: same basis, damping and
+/// excitations (the model and assembly are behind the basis).
+impl PartialEq for Artefacts {
+    fn eq(&self, other: &Self) -> bool {
+        self.basis == other.basis && self.xi == other.xi && self.excitations == other.excitations
+    }
+}
+
+fn serialize_sweeps<S: serde::Serializer>(v: &[Arc<SweepResult>], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_seq(v.iter().map(|c| &**c))
+}
+
+fn serialize_long_terms<S: serde::Serializer>(v: &[Arc<LongTermResult>], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_seq(v.iter().map(|c| &**c))
+}
+
+fn serialize_arcs<S: serde::Serializer>(v: &[Arc<CaseResult>], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_seq(v.iter().map(|c| &**c))
+}
+
+/// What [`super::Pipeline::check`] found in a valid project.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckReport {
+    /// Warnings, one line each (`file:line:col: warning: …`).
+    pub warnings: Vec<String>,
+    /// The mesh quality of the model's shells; `None` without shells.
+    pub mesh_quality: Option<crate::element::MeshQuality>,
+}
