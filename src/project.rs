@@ -16,7 +16,6 @@ pub mod key;
 pub mod live;
 pub mod longterm;
 pub mod pipeline;
-pub mod preload;
 pub mod result;
 pub mod seastate;
 pub mod stage;

@@ -5,7 +5,7 @@
 //! [`ImportedModes::basis`]; the excitation, response and sweep stages are the ones of a
 //! solved project. Keyed by the digests of the bytes read (the result file, the CalculiX
 //! `.dat` beside a `.frd`, the model's files), so an edit of any of them re-runs the import
-//! like a model edit; the watcher watches them ([`companion_files`], `ModelFiles`).
+//! like a model edit; the watcher watches them ([`super::file::companion_files`], `ModelFiles`).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -13,7 +13,9 @@ use std::sync::Arc;
 use serde::Serialize;
 
 use super::ProjectError;
-use super::file::{BasisSpec, OutputQuantity, OutputSpec, OutputTarget, Project, SectionComponent};
+use super::file::{
+    BasisSpec, OutputQuantity, OutputSpec, OutputTarget, Project, SectionComponent, companion_files,
+};
 use super::key::hash_parts;
 use super::stage::parse::ModelFiles;
 use crate::input::SourceFile;
@@ -21,16 +23,6 @@ use crate::modal::imported::{OutputRequest, ParticipationSource, Requested};
 use crate::modal::{ImportedModes, ModalBasis};
 use crate::model::Model;
 use crate::modes::ModalAnalysis;
-
-/// Files read beside a basis file: the CalculiX `.dat` of a `.frd` (whether it exists or not:
-/// creating it changes the import).
-pub fn companion_files(basis: &Path) -> Vec<PathBuf> {
-    if basis.extension().is_some_and(|e| e.eq_ignore_ascii_case("frd")) {
-        vec![crate::input::modal::calculix::dat_beside(basis)]
-    } else {
-        Vec::new()
-    }
-}
 
 /// Where the modes of a run came from, for `deckspec run` and the workbench.
 #[derive(Debug, Clone, PartialEq, Serialize)]

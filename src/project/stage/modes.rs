@@ -37,7 +37,7 @@ fn modal_options(project: &Project, model: &Model) -> ModalOptions {
 pub(super) fn with_mass(project: &Project, model: &Model) -> Result<Model, ProjectError> {
     let mut m = model.clone();
     m.mass_formulation = project.model.mass;
-    if let Some(case) = crate::project::preload::load_case(project, model)? {
+    if let Some(case) = super::parse::load_case(project, model)? {
         m.preload = Some(case);
     }
     Ok(m)

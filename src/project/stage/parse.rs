@@ -5,8 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use crate::input::Preread;
-use crate::model::Model;
+use crate::model::{Dof, LoadCase, Model, NodalLoad};
 use crate::project::ProjectError;
+use crate::project::file::preload::{PRELOAD_CASE, PreloadTarget};
 use crate::project::file::{OutputQuantity, OutputSpec, OutputTarget, Project, SectionComponent};
 
 /// The files the model's reader opened in the last parse, on success and on failure (so a
@@ -88,7 +89,7 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
             outside.join(", ")
         ));
     }
-    crate::project::preload::load_case(project, model)?;
+    load_case(project, model)?;
     for o in &project.outputs {
         match &o.target {
             OutputTarget::Node(id) => {
@@ -236,4 +237,54 @@ pub fn shell_stress_elements(
             ))
         }
     })
+}
+
+/// The load case of the project's `[model] preload` on `model` (`None` without one), its
+/// nodes resolved: an error at `project.toml:line:col` for a node or node set the model
+/// does not have, and for a deck that states its own preload.
+pub fn load_case(project: &Project, model: &Model) -> Result<Option<LoadCase>, ProjectError> {
+    let Some(p) = &project.model.preload else { return Ok(None) };
+    if let Some(own) = &model.preload {
+        return Err(ProjectError::Input(format!(
+            "{}: [model] preload: {} states its own preload (load case `{}`: a linear *STATIC step followed by \
+             *STEP, PERTURBATION); give the loads in one place: remove [model] preload or the deck's static step",
+            project.at(p.loc),
+            project.model.file.display(),
+            own.name
+        )));
+    }
+    let mut case = LoadCase::new(PRELOAD_CASE);
+    if let Some(g) = p.gravity {
+        case = case.with_gravity(g);
+    }
+    for (i, l) in p.loads.iter().enumerate() {
+        let nodes: Vec<usize> = match &l.target {
+            PreloadTarget::Node(id) => match model.node_index(*id) {
+                Some(n) => vec![n],
+                None => {
+                    return Err(ProjectError::Input(format!(
+                        "{}: [model] preload loads[{i}]: node {id} is not in the model",
+                        project.at(l.loc)
+                    )));
+                }
+            },
+            PreloadTarget::Nset(s) => match model.node_set(s) {
+                Some(v) if !v.is_empty() => v.into_owned(),
+                _ => {
+                    return Err(ProjectError::Input(format!(
+                        "{}: [model] preload loads[{i}]: node set \"{s}\" is not in the model (or empty)",
+                        project.at(l.loc)
+                    )));
+                }
+            },
+        };
+        for n in nodes {
+            for (k, v) in l.force.iter().chain(&l.moment).enumerate() {
+                if *v != 0.0 {
+                    case.nodal.push(NodalLoad { node: n, dof: Dof::ALL[k], value: *v, loc: None });
+                }
+            }
+        }
+    }
+    Ok(Some(case))
 }

@@ -23,9 +23,9 @@
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
-use super::ProjectError;
-use super::file::{Ctx, Loc, Project};
-use crate::model::{Dof, LoadCase, Model, NodalLoad};
+use super::Ctx;
+use super::spec::Loc;
+use crate::project::ProjectError;
 
 /// The name of the project's load case in messages and tables.
 pub const PRELOAD_CASE: &str = "[model] preload";
@@ -48,7 +48,7 @@ struct RawLoad {
 }
 
 /// `[model] preload`, checked (finite numbers of the right lengths); the nodes are checked
-/// against the model by [`load_case`].
+/// against the model by the parse stage (`stage::parse::load_case`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PreloadSpec {
     /// Acceleration of gravity (m/s², global axes) on all the model's mass.
@@ -134,54 +134,4 @@ pub(super) fn spec(cx: &Ctx, raw: &Spanned<RawPreload>) -> Result<PreloadSpec, P
         ));
     }
     Ok(PreloadSpec { gravity, loads, loc: cx.loc(&raw.span()) })
-}
-
-/// The load case of the project's `[model] preload` on `model` (`None` without one), its
-/// nodes resolved: an error at `project.toml:line:col` for a node or node set the model
-/// does not have, and for a deck that states its own preload.
-pub fn load_case(project: &Project, model: &Model) -> Result<Option<LoadCase>, ProjectError> {
-    let Some(p) = &project.model.preload else { return Ok(None) };
-    if let Some(own) = &model.preload {
-        return Err(ProjectError::Input(format!(
-            "{}: [model] preload: {} states its own preload (load case `{}`: a linear *STATIC step followed by \
-             *STEP, PERTURBATION); give the loads in one place: remove [model] preload or the deck's static step",
-            project.at(p.loc),
-            project.model.file.display(),
-            own.name
-        )));
-    }
-    let mut case = LoadCase::new(PRELOAD_CASE);
-    if let Some(g) = p.gravity {
-        case = case.with_gravity(g);
-    }
-    for (i, l) in p.loads.iter().enumerate() {
-        let nodes: Vec<usize> = match &l.target {
-            PreloadTarget::Node(id) => match model.node_index(*id) {
-                Some(n) => vec![n],
-                None => {
-                    return Err(ProjectError::Input(format!(
-                        "{}: [model] preload loads[{i}]: node {id} is not in the model",
-                        project.at(l.loc)
-                    )));
-                }
-            },
-            PreloadTarget::Nset(s) => match model.node_set(s) {
-                Some(v) if !v.is_empty() => v.into_owned(),
-                _ => {
-                    return Err(ProjectError::Input(format!(
-                        "{}: [model] preload loads[{i}]: node set \"{s}\" is not in the model (or empty)",
-                        project.at(l.loc)
-                    )));
-                }
-            },
-        };
-        for n in nodes {
-            for (k, v) in l.force.iter().chain(&l.moment).enumerate() {
-                if *v != 0.0 {
-                    case.nodal.push(NodalLoad { node: n, dof: Dof::ALL[k], value: *v, loc: None });
-                }
-            }
-        }
-    }
-    Ok(Some(case))
 }
