@@ -21,8 +21,6 @@ pub mod seastate;
 pub mod stage;
 pub mod sweep;
 pub mod text;
-pub mod watch;
-pub mod worker;
 
 pub use cancel::{Cancel, RunStop};
 pub use file::{Project, load};

@@ -11,9 +11,9 @@ use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use deckspec::project::headline::{WorstMax, worst_expected_max};
+use deckspec::project::live::watch::WatchOptions;
 use deckspec::project::result::RunResult;
 use deckspec::project::stage::StageTimings;
-use deckspec::project::watch::WatchOptions;
 use deckspec::project::{Live, LiveEvent, LiveOptions, Project};
 use serde::Serialize;
 

@@ -13,11 +13,14 @@
 //! next `Done`. [`LiveEvent::Notice`]s (polling fallback, unreadable folders, a cache rebuilt)
 //! are informational and never end a sequence.
 //!
-//! Threads: one watcher thread (events or polling, see [`super::watch`]) and one worker
+//! Threads: one watcher thread (events or polling, see [`watch`]) and one worker
 //! thread running the projects one at a time (each keeps its own [`super::Pipeline`] and its
 //! caches). The `finish` step runs on the worker thread, so whatever the consumer derives from
 //! a [`RunResult`] (figures, a snapshot for the TUI) is built there, not in its draw path.
 //! Dropping the [`Live`] stops both threads (a running job stops at its next check).
+
+pub mod watch;
+pub mod worker;
 
 use std::marker::PhantomData;
 use std::path::{Path, PathBuf};
@@ -29,8 +32,8 @@ use std::time::Duration;
 use super::file::Project;
 use super::result::RunResult;
 use super::stage::StageTimings;
-use super::watch::{self, WatchOptions};
-use super::worker::{self, Shared};
+use watch::WatchOptions;
+use worker::Shared;
 
 /// What a live project reports.
 #[derive(Debug)]

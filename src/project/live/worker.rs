@@ -3,7 +3,7 @@
 //! results.
 //!
 //! Cancellation is a generation counter per project (`Arc<AtomicU64>`): a request bumps it,
-//! a run remembers the value it started with ([`super::cancel::Cancel`]) and stops at the
+//! a run remembers the value it started with ([`crate::project::Cancel`]) and stops at the
 //! next check once they differ.
 
 use std::collections::VecDeque;
@@ -13,12 +13,12 @@ use std::sync::mpsc::Sender;
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::Instant;
 
-use super::cancel::{Cancel, RunStop};
-use super::file::Project;
-use super::live::LiveEvent;
-use super::pipeline::Pipeline;
-use super::result::RunResult;
+use super::LiveEvent;
 use super::watch::{self, Fingerprint};
+use crate::project::cancel::{Cancel, RunStop};
+use crate::project::file::Project;
+use crate::project::pipeline::Pipeline;
+use crate::project::result::RunResult;
 
 /// One watched project: its folder, cancellation generation and what the watcher and the
 /// worker know of its input files.
@@ -39,7 +39,7 @@ pub(crate) struct SlotState {
     pub last: Option<Fingerprint>,
 }
 
-/// State shared by the watcher, the worker and [`super::live::Live`].
+/// State shared by the watcher, the worker and [`super::Live`].
 pub(crate) struct Shared {
     pub slots: Vec<Slot>,
     queue: Mutex<VecDeque<usize>>,
@@ -135,7 +135,7 @@ pub(crate) fn run_worker<S: Send + Sync + 'static>(
         if events.send(say("loading project.toml")).is_err() {
             return;
         }
-        let outcome = super::load(&slot.dir).map_err(RunStop::Failed).and_then(|project| {
+        let outcome = crate::project::load(&slot.dir).map_err(RunStop::Failed).and_then(|project| {
             let tx = events.clone();
             let d = slot.dir.clone();
             pipelines[i].progress = Some(Box::new(move |m: &str| {

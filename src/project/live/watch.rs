@@ -7,7 +7,7 @@
 //!   replaces the inode, and a deleted file can come back; the folder watch sees both.
 //!   Events are matched by path against the project's files: `project.toml`, every file it
 //!   names ([`Project::referenced_files`]) and every file the model's reader opened or tried
-//!   to open in the last run ([`super::stage::parse::ModelFiles`], recorded by the worker with
+//!   to open in the last run (`stage::parse::ModelFiles`, recorded by the worker with
 //!   [`with_model_files`]): the same list that keyed and fed the parse, whatever the include
 //!   spelling, and kept when the model breaks. A new include is watched from the run that
 //!   first read it. A file reached through a symbolic link is watched at its target too (an
@@ -175,7 +175,7 @@ fn fingerprint_with(dir: &Path, previous: Option<&Fingerprint>, includes: &[Path
     let parsed = crate::input::read_regular(&toml)
         .ok()
         .and_then(|b| String::from_utf8(b).ok())
-        .and_then(|t| super::file::parse(dir, &toml, &t).ok());
+        .and_then(|t| crate::project::file::parse(dir, &toml, &t).ok());
     match parsed {
         Some(project) => files.extend(project.referenced_files()),
         None => {
@@ -235,7 +235,7 @@ fn fingerprint_with(dir: &Path, previous: Option<&Fingerprint>, includes: &[Path
 pub fn with_model_files(
     dir: &Path,
     pre: &Fingerprint,
-    model: &super::stage::parse::ModelFiles,
+    model: &crate::project::stage::parse::ModelFiles,
 ) -> Option<(Fingerprint, bool)> {
     let mut includes: Vec<PathBuf> = Vec::new();
     for p in model.files.iter().flat_map(|f| [&f.path, &f.canonical]).chain(&model.unreadable) {
