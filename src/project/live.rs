@@ -19,6 +19,7 @@
 //! a [`RunResult`] (figures, a snapshot for the TUI) is built there, not in its draw path.
 //! Dropping the [`Live`] stops both threads (a running job stops at its next check).
 
+pub mod event;
 pub mod watch;
 pub mod worker;
 
@@ -31,25 +32,9 @@ use std::time::Duration;
 
 use super::file::Project;
 use super::result::RunResult;
-use super::stage::StageTimings;
+pub use event::LiveEvent;
 use watch::WatchOptions;
 use worker::Shared;
-
-/// What a live project reports.
-#[derive(Debug)]
-pub enum LiveEvent<S> {
-    /// A run started or entered a stage (`stage` is a short human-readable text).
-    Computing { project: PathBuf, stage: String },
-    /// A run finished: the consumer's result (`finish` applied to the [`RunResult`]), the
-    /// stage timings of the run, and the seconds from the run's start (fingerprint, project
-    /// load, pipeline and `finish`) to this result.
-    Done { project: PathBuf, result: Arc<S>, timings: StageTimings, elapsed_s: f64 },
-    /// A run failed: the message names `file:line:col` where known. Keep the last results.
-    Failed { project: PathBuf, error: String },
-    /// Information: polling fallback, a folder that cannot be watched, … (`project` is
-    /// `None` when it concerns the watcher as a whole).
-    Notice { project: Option<PathBuf>, message: String },
-}
 
 /// Settings of a [`Live`] set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

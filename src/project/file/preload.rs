@@ -23,7 +23,7 @@
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
-use super::Ctx;
+use super::ctx::Ctx;
 use super::spec::Loc;
 use crate::project::ProjectError;
 

@@ -13,7 +13,7 @@ use std::sync::mpsc::Sender;
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::Instant;
 
-use super::LiveEvent;
+use super::event::LiveEvent;
 use super::watch::{self, Fingerprint};
 use crate::project::cancel::{Cancel, RunStop};
 use crate::project::file::Project;

@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use super::StageCounters;
+use super::counters::StageCounters;
 use crate::assembly::Topology;
 use crate::eigen::{EigenOptions, ModeSet};
 use crate::model::Model;
