@@ -20,6 +20,7 @@
 //! Dropping the [`Live`] stops both threads (a running job stops at its next check).
 
 pub mod event;
+pub mod fingerprint;
 pub mod watch;
 pub mod worker;
 
@@ -85,7 +86,7 @@ impl<S: Send + Sync + 'static> Live<S> {
         let shared = Arc::new(Shared::new(dirs));
         // The first fingerprint gives the watcher its file list before the first run ends.
         for i in 0..shared.slots.len() {
-            let fp = watch::fingerprint(&shared.slots[i].dir, None);
+            let fp = fingerprint::fingerprint(&shared.slots[i].dir, None);
             shared.lock_state(i).last = Some(fp);
             shared.request(i);
         }

@@ -14,7 +14,7 @@ use std::sync::{Arc, Condvar, Mutex};
 use std::time::Instant;
 
 use super::event::LiveEvent;
-use super::watch::{self, Fingerprint};
+use super::fingerprint::{self, Fingerprint};
 use crate::project::cancel::{Cancel, RunStop};
 use crate::project::file::Project;
 use crate::project::pipeline::Pipeline;
@@ -123,7 +123,7 @@ pub(crate) fn run_worker<S: Send + Sync + 'static>(
         let cancel = Cancel::new(Arc::clone(&slot.generation));
         let t0 = Instant::now();
         let previous = shared.lock_state(i).last.clone();
-        let pre = watch::fingerprint(&slot.dir, previous.as_ref());
+        let pre = fingerprint::fingerprint(&slot.dir, previous.as_ref());
         {
             let mut st = shared.lock_state(i);
             st.accepted = Some(pre.content);
@@ -151,14 +151,16 @@ pub(crate) fn run_worker<S: Send + Sync + 'static>(
         }
         // Inputs that moved while the run read them (a save during the run, even one that
         // ends with the same bytes): the result may mix old and new files. Run again.
-        if !watch::same_stamps(&pre, &slot.dir) {
+        if !fingerprint::same_stamps(&pre, &slot.dir) {
             shared.request(i);
             continue;
         }
         // The model's files as its reader opened them are watched from now on (an include
         // however spelled, a link's target, one that could not be opened); one that changed
         // since the reader read it may have been missed by the watcher: run again.
-        if let Some((post, changed)) = watch::with_model_files(&slot.dir, &pre, pipelines[i].model_files()) {
+        if let Some((post, changed)) =
+            fingerprint::with_model_files(&slot.dir, &pre, pipelines[i].model_files())
+        {
             {
                 let mut st = shared.lock_state(i);
                 if !changed {
