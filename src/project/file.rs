@@ -8,7 +8,7 @@
 mod ctx;
 mod output;
 mod parse;
-pub mod preload;
+mod preload;
 mod spec;
 
 pub(super) use ctx::Ctx;

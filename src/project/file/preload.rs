@@ -20,15 +20,12 @@
 //! deck that states its own preload (a linear `*STATIC` step followed by `*STEP,
 //! PERTURBATION`) is refused with a project preload: the loads are given in one place.
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use toml::Spanned;
 
 use super::ctx::Ctx;
-use super::spec::Loc;
+use super::spec::{PreloadLoad, PreloadSpec, PreloadTarget};
 use crate::project::ProjectError;
-
-/// The name of the project's load case in messages and tables.
-pub const PRELOAD_CASE: &str = "[model] preload";
 
 /// `[model] preload` as written.
 #[derive(Deserialize)]
@@ -45,37 +42,6 @@ struct RawLoad {
     nset: Option<String>,
     force: Option<Spanned<Vec<f64>>>,
     moment: Option<Spanned<Vec<f64>>>,
-}
-
-/// `[model] preload`, checked (finite numbers of the right lengths); the nodes are checked
-/// against the model by the parse stage (`stage::parse::load_case`).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PreloadSpec {
-    /// Acceleration of gravity (m/s², global axes) on all the model's mass.
-    pub gravity: Option<[f64; 3]>,
-    /// Nodal loads.
-    pub loads: Vec<PreloadLoad>,
-    #[serde(skip)]
-    pub loc: Loc,
-}
-
-/// Where a preload's nodal load acts.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub enum PreloadTarget {
-    /// A node id.
-    Node(u64),
-    /// Every node of a node set (or id range `a:b`).
-    Nset(String),
-}
-
-/// A nodal load of `[model] preload`: force (N) and moment (N·m), global axes.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PreloadLoad {
-    pub target: PreloadTarget,
-    pub force: [f64; 3],
-    pub moment: [f64; 3],
-    #[serde(skip)]
-    pub loc: Loc,
 }
 
 fn finite3(cx: &Ctx, what: &str, form: &str, v: &Spanned<Vec<f64>>) -> Result<[f64; 3], ProjectError> {

@@ -38,8 +38,8 @@ pub struct ModelSpec {
     /// Mass formulation.
     pub mass: MassFormulation,
     /// `preload = { … }`: the static load case the modes are taken about
-    /// ([`super::preload`]); `None`: the deck's own (if any).
-    pub preload: Option<super::preload::PreloadSpec>,
+    /// ([`PreloadSpec`]); `None`: the deck's own (if any).
+    pub preload: Option<PreloadSpec>,
     #[serde(skip)]
     pub loc: Loc,
 }
@@ -325,4 +325,38 @@ pub fn companion_files(basis: &Path) -> Vec<PathBuf> {
     } else {
         Vec::new()
     }
+}
+
+/// The name of the project's load case in messages and tables.
+pub const PRELOAD_CASE: &str = "[model] preload";
+
+/// `[model] preload`, checked (finite numbers of the right lengths); the nodes are checked
+/// against the model by the parse stage (`stage::parse::load_case`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PreloadSpec {
+    /// Acceleration of gravity (m/s², global axes) on all the model's mass.
+    pub gravity: Option<[f64; 3]>,
+    /// Nodal loads.
+    pub loads: Vec<PreloadLoad>,
+    #[serde(skip)]
+    pub loc: Loc,
+}
+
+/// Where a preload's nodal load acts.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum PreloadTarget {
+    /// A node id.
+    Node(u64),
+    /// Every node of a node set (or id range `a:b`).
+    Nset(String),
+}
+
+/// A nodal load of `[model] preload`: force (N) and moment (N·m), global axes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PreloadLoad {
+    pub target: PreloadTarget,
+    pub force: [f64; 3],
+    pub moment: [f64; 3],
+    #[serde(skip)]
+    pub loc: Loc,
 }

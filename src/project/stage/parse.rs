@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 use crate::input::Preread;
 use crate::model::{Dof, LoadCase, Model, NodalLoad};
 use crate::project::ProjectError;
-use crate::project::file::preload::{PRELOAD_CASE, PreloadTarget};
-use crate::project::file::{OutputQuantity, OutputSpec, OutputTarget, Project, SectionComponent};
+use crate::project::file::{
+    OutputQuantity, OutputSpec, OutputTarget, PRELOAD_CASE, PreloadTarget, Project, SectionComponent,
+};
 
 /// The files the model's reader opened in the last parse, on success and on failure (so a
 /// watcher also watches a broken include, and one that could not be opened): the one list
