@@ -13,11 +13,16 @@
 //! next `Done`. [`LiveEvent::Notice`]s (polling fallback, unreadable folders, a cache rebuilt)
 //! are informational and never end a sequence.
 //!
-//! Threads: one watcher thread (events or polling, see [`super::watch`]) and one worker
+//! Threads: one watcher thread (events or polling, see [`watch`]) and one worker
 //! thread running the projects one at a time (each keeps its own [`super::Pipeline`] and its
 //! caches). The `finish` step runs on the worker thread, so whatever the consumer derives from
 //! a [`RunResult`] (figures, a snapshot for the TUI) is built there, not in its draw path.
 //! Dropping the [`Live`] stops both threads (a running job stops at its next check).
+
+pub mod event;
+pub mod fingerprint;
+pub mod watch;
+pub mod worker;
 
 use std::marker::PhantomData;
 use std::path::{Path, PathBuf};
@@ -27,25 +32,10 @@ use std::thread::JoinHandle;
 use std::time::Duration;
 
 use super::file::Project;
-use super::pipeline::{RunResult, StageTimings};
-use super::watch::{self, WatchOptions};
-use super::worker::{self, Shared};
-
-/// What a live project reports.
-#[derive(Debug)]
-pub enum LiveEvent<S> {
-    /// A run started or entered a stage (`stage` is a short human-readable text).
-    Computing { project: PathBuf, stage: String },
-    /// A run finished: the consumer's result (`finish` applied to the [`RunResult`]), the
-    /// stage timings of the run, and the seconds from the run's start (fingerprint, project
-    /// load, pipeline and `finish`) to this result.
-    Done { project: PathBuf, result: Arc<S>, timings: StageTimings, elapsed_s: f64 },
-    /// A run failed: the message names `file:line:col` where known. Keep the last results.
-    Failed { project: PathBuf, error: String },
-    /// Information: polling fallback, a folder that cannot be watched, … (`project` is
-    /// `None` when it concerns the watcher as a whole).
-    Notice { project: Option<PathBuf>, message: String },
-}
+use super::result::RunResult;
+pub use event::LiveEvent;
+use watch::WatchOptions;
+use worker::Shared;
 
 /// Settings of a [`Live`] set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -96,7 +86,7 @@ impl<S: Send + Sync + 'static> Live<S> {
         let shared = Arc::new(Shared::new(dirs));
         // The first fingerprint gives the watcher its file list before the first run ends.
         for i in 0..shared.slots.len() {
-            let fp = watch::fingerprint(&shared.slots[i].dir, None);
+            let fp = fingerprint::fingerprint(&shared.slots[i].dir, None);
             shared.lock_state(i).last = Some(fp);
             shared.request(i);
         }

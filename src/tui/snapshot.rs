@@ -5,7 +5,10 @@
 use std::sync::Arc;
 
 use crate::project::file::{CaseKind, Project};
-use crate::project::pipeline::{Excitation, OutputReport, RunResult, StageCounters, StageTimings};
+use crate::project::result::RunResult;
+use crate::project::stage::excitation::Excitation;
+use crate::project::stage::response::OutputReport;
+use crate::project::stage::{StageCounters, StageTimings};
 use crate::report::FigureContext;
 use crate::response::Stat;
 use crate::response::critical::CriticalEntry;

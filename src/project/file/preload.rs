@@ -20,15 +20,12 @@
 //! deck that states its own preload (a linear `*STATIC` step followed by `*STEP,
 //! PERTURBATION`) is refused with a project preload: the loads are given in one place.
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use toml::Spanned;
 
-use super::ProjectError;
-use super::file::{Ctx, Loc, Project};
-use crate::model::{Dof, LoadCase, Model, NodalLoad};
-
-/// The name of the project's load case in messages and tables.
-pub const PRELOAD_CASE: &str = "[model] preload";
+use super::ctx::Ctx;
+use super::spec::{PreloadLoad, PreloadSpec, PreloadTarget};
+use crate::project::ProjectError;
 
 /// `[model] preload` as written.
 #[derive(Deserialize)]
@@ -45,37 +42,6 @@ struct RawLoad {
     nset: Option<String>,
     force: Option<Spanned<Vec<f64>>>,
     moment: Option<Spanned<Vec<f64>>>,
-}
-
-/// `[model] preload`, checked (finite numbers of the right lengths); the nodes are checked
-/// against the model by [`load_case`].
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PreloadSpec {
-    /// Acceleration of gravity (m/s², global axes) on all the model's mass.
-    pub gravity: Option<[f64; 3]>,
-    /// Nodal loads.
-    pub loads: Vec<PreloadLoad>,
-    #[serde(skip)]
-    pub loc: Loc,
-}
-
-/// Where a preload's nodal load acts.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub enum PreloadTarget {
-    /// A node id.
-    Node(u64),
-    /// Every node of a node set (or id range `a:b`).
-    Nset(String),
-}
-
-/// A nodal load of `[model] preload`: force (N) and moment (N·m), global axes.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PreloadLoad {
-    pub target: PreloadTarget,
-    pub force: [f64; 3],
-    pub moment: [f64; 3],
-    #[serde(skip)]
-    pub loc: Loc,
 }
 
 fn finite3(cx: &Ctx, what: &str, form: &str, v: &Spanned<Vec<f64>>) -> Result<[f64; 3], ProjectError> {
@@ -134,54 +100,4 @@ pub(super) fn spec(cx: &Ctx, raw: &Spanned<RawPreload>) -> Result<PreloadSpec, P
         ));
     }
     Ok(PreloadSpec { gravity, loads, loc: cx.loc(&raw.span()) })
-}
-
-/// The load case of the project's `[model] preload` on `model` (`None` without one), its
-/// nodes resolved: an error at `project.toml:line:col` for a node or node set the model
-/// does not have, and for a deck that states its own preload.
-pub fn load_case(project: &Project, model: &Model) -> Result<Option<LoadCase>, ProjectError> {
-    let Some(p) = &project.model.preload else { return Ok(None) };
-    if let Some(own) = &model.preload {
-        return Err(ProjectError::Input(format!(
-            "{}: [model] preload: {} states its own preload (load case `{}`: a linear *STATIC step followed by \
-             *STEP, PERTURBATION); give the loads in one place: remove [model] preload or the deck's static step",
-            project.at(p.loc),
-            project.model.file.display(),
-            own.name
-        )));
-    }
-    let mut case = LoadCase::new(PRELOAD_CASE);
-    if let Some(g) = p.gravity {
-        case = case.with_gravity(g);
-    }
-    for (i, l) in p.loads.iter().enumerate() {
-        let nodes: Vec<usize> = match &l.target {
-            PreloadTarget::Node(id) => match model.node_index(*id) {
-                Some(n) => vec![n],
-                None => {
-                    return Err(ProjectError::Input(format!(
-                        "{}: [model] preload loads[{i}]: node {id} is not in the model",
-                        project.at(l.loc)
-                    )));
-                }
-            },
-            PreloadTarget::Nset(s) => match model.node_set(s) {
-                Some(v) if !v.is_empty() => v.into_owned(),
-                _ => {
-                    return Err(ProjectError::Input(format!(
-                        "{}: [model] preload loads[{i}]: node set \"{s}\" is not in the model (or empty)",
-                        project.at(l.loc)
-                    )));
-                }
-            },
-        };
-        for n in nodes {
-            for (k, v) in l.force.iter().chain(&l.moment).enumerate() {
-                if *v != 0.0 {
-                    case.nodal.push(NodalLoad { node: n, dof: Dof::ALL[k], value: *v, loc: None });
-                }
-            }
-        }
-    }
-    Ok(Some(case))
 }
