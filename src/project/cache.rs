@@ -1,11 +1,18 @@
-//! The on-disk mode cache of a project (`<project>/.deckspec/`): eigenpairs keyed by the
-//! blake3 hash of everything they depend on, versioned, and verified by a hash of their own
-//! payload, so a stale or corrupted file is detected and rebuilt, never used.
+//! The on-disk caches of a project (`<project>/.deckspec/`): the mode cache (eigenpairs
+//! keyed by the blake3 hash of everything they depend on, versioned, and verified by a hash
+//! of their own payload, so a stale or corrupted file is detected and rebuilt, never used)
+//! and, with the same framing ([`write_framed`], [`read_framed`]), the sweep and long-term
+//! results ([`results`]).
 
 use std::io::{Read as _, Write as _};
 use std::path::{Path, PathBuf};
 
 use crate::eigen::{EigenStats, ModeSet};
+
+pub mod results;
+mod wire;
+
+use wire::Reader;
 
 /// Format version: bump when the layout or the meaning of the cached values changes.
 pub const CACHE_VERSION: u32 = 2;
@@ -50,7 +57,6 @@ fn put_f64s(buf: &mut Vec<u8>, v: &[f64]) {
 
 /// Writes the modes for `key` atomically (temp file + rename).
 pub fn store(dir: &Path, key: &str, modes: &ModeSet) -> std::io::Result<()> {
-    std::fs::create_dir_all(dir)?;
     let n = modes.phi.nrows();
     let v = modes.phi.ncols();
     let mut payload = Vec::with_capacity(8 * (n * v + 3 * v + 8));
@@ -63,16 +69,30 @@ pub fn store(dir: &Path, key: &str, modes: &ModeSet) -> std::io::Result<()> {
     for j in 0..v {
         put_f64s(&mut payload, modes.phi.col_as_slice(j));
     }
+    write_framed(dir, &cache_path(dir, key), MAGIC, CACHE_VERSION, key, &payload)
+}
+
+/// Writes the cache file `path` (in `dir`) atomically (temp file + rename): `magic`, the
+/// format `version`, the `key`, the blake3 hash of `payload`, `payload`.
+pub(crate) fn write_framed(
+    dir: &Path,
+    path: &Path,
+    magic: &[u8; 8],
+    version: u32,
+    key: &str,
+    payload: &[u8],
+) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
     let mut file = Vec::with_capacity(payload.len() + 80);
-    file.extend_from_slice(MAGIC);
-    file.extend_from_slice(&CACHE_VERSION.to_le_bytes());
+    file.extend_from_slice(magic);
+    file.extend_from_slice(&version.to_le_bytes());
     file.extend_from_slice(key.as_bytes());
-    file.extend_from_slice(blake3::hash(&payload).as_bytes());
-    file.extend_from_slice(&payload);
-    let path = cache_path(dir, key);
+    file.extend_from_slice(blake3::hash(payload).as_bytes());
+    file.extend_from_slice(payload);
     // A per-process temporary name: two runs storing the same key at once must not write
     // into one temporary file (the loser's rename would publish a torn file).
-    let tmp = dir.join(format!("modes-{key}.{}.tmp", std::process::id()));
+    let stem = path.file_stem().map_or_else(|| key.to_string(), |s| s.to_string_lossy().into_owned());
+    let tmp = dir.join(format!("{stem}.{}.tmp", std::process::id()));
     {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(&file)?;
@@ -81,63 +101,47 @@ pub fn store(dir: &Path, key: &str, modes: &ModeSet) -> std::io::Result<()> {
     std::fs::rename(tmp, path)
 }
 
-struct Reader<'a> {
-    b: &'a [u8],
-    p: usize,
-}
-
-impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], CacheMiss> {
-        let end = self
-            .p
-            .checked_add(n)
-            .filter(|&e| e <= self.b.len())
-            .ok_or_else(|| CacheMiss::Corrupt("truncated".into()))?;
-        let s = &self.b[self.p..end];
-        self.p = end;
-        Ok(s)
-    }
-    fn u64(&mut self) -> Result<u64, CacheMiss> {
-        let s = self.take(8)?;
-        Ok(u64::from_le_bytes(s.try_into().map_err(|_| CacheMiss::Corrupt("truncated".into()))?))
-    }
-    fn f64s(&mut self, n: usize) -> Result<Vec<f64>, CacheMiss> {
-        let s = self.take(8 * n)?;
-        Ok(s.chunks_exact(8)
-            .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
-            .collect())
-    }
-}
-
-/// Loads the modes for `key`, checking magic, version, key and payload hash.
-pub fn load(dir: &Path, key: &str) -> Result<ModeSet, CacheMiss> {
-    let path = cache_path(dir, key);
+/// Reads a cache file written by [`write_framed`] and returns its payload, after checking
+/// the magic (`what` names the kind of cache in the message), the version, the key and the
+/// payload hash.
+pub(crate) fn read_framed(
+    path: &Path,
+    magic: &[u8; 8],
+    version: u32,
+    key: &str,
+    what: &str,
+) -> Result<Vec<u8>, CacheMiss> {
     let mut bytes = Vec::new();
-    match std::fs::File::open(&path) {
+    match std::fs::File::open(path) {
         Ok(mut f) => {
             f.read_to_end(&mut bytes).map_err(|e| CacheMiss::Corrupt(format!("{}: {e}", path.display())))?;
         }
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Err(CacheMiss::Absent),
         Err(e) => return Err(CacheMiss::Corrupt(format!("{}: {e}", path.display()))),
     }
-    let mut r = Reader { b: &bytes, p: 0 };
-    if r.take(8)? != MAGIC {
-        return Err(CacheMiss::Corrupt("not a deckspec mode cache".into()));
+    let mut r = Reader::new(&bytes);
+    if r.take(8)? != magic {
+        return Err(CacheMiss::Corrupt(format!("not a deckspec {what}")));
     }
-    let version =
-        u32::from_le_bytes(r.take(4)?.try_into().map_err(|_| CacheMiss::Corrupt("truncated".into()))?);
-    if version != CACHE_VERSION {
-        return Err(CacheMiss::Corrupt(format!("cache version {version}, expected {CACHE_VERSION}")));
+    let found = r.u32()?;
+    if found != version {
+        return Err(CacheMiss::Corrupt(format!("cache version {found}, expected {version}")));
     }
     if r.take(key.len())? != key.as_bytes() {
         return Err(CacheMiss::Corrupt("key mismatch".into()));
     }
     let stored_hash = r.take(32)?.to_vec();
-    let payload = &bytes[r.p..];
-    if blake3::hash(payload).as_bytes()[..] != stored_hash[..] {
+    let payload = bytes.split_off(r.position());
+    if blake3::hash(&payload).as_bytes()[..] != stored_hash[..] {
         return Err(CacheMiss::Corrupt("checksum mismatch".into()));
     }
-    let mut r = Reader { b: payload, p: 0 };
+    Ok(payload)
+}
+
+/// Loads the modes for `key`, checking magic, version, key and payload hash.
+pub fn load(dir: &Path, key: &str) -> Result<ModeSet, CacheMiss> {
+    let payload = read_framed(&cache_path(dir, key), MAGIC, CACHE_VERSION, key, "mode cache")?;
+    let mut r = Reader::new(&payload);
     let n = r.u64()? as usize;
     let v = r.u64()? as usize;
     // Stored for the format's sake; which modes are rigid is decided again from the model.
@@ -150,9 +154,7 @@ pub fn load(dir: &Path, key: &str) -> Result<ModeSet, CacheMiss> {
         let col = r.f64s(n)?;
         phi.col_as_slice_mut(j).copy_from_slice(&col);
     }
-    if r.p != payload.len() {
-        return Err(CacheMiss::Corrupt("trailing bytes".into()));
-    }
+    r.finish()?;
     Ok(ModeSet {
         lambda,
         phi,

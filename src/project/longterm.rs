@@ -59,6 +59,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 use super::ProjectError;
+use super::cache::results::Kind;
 use super::file::{CaseKind, CaseSpec, Project};
 use super::pipeline::{case_files, hash_parts};
 use super::worker::{Cancel, RunStop};
@@ -197,22 +198,15 @@ pub fn long_term_stage(
     let n_out = basis.outputs.len();
     let mut moments = vec![vec![Moments::default(); cells.len()]; n_out];
     let mut means = vec![vec![0.0; cells.len()]; n_out];
-    let mut cell_warnings: Vec<(String, usize)> = Vec::new();
     for (&c, s) in run_cells.iter().zip(&run.states) {
         for k in 0..n_out {
             moments[k][c] = s.moments[k];
             means[k][c] = s.mean[k];
         }
-        for x in &s.warnings {
-            match cell_warnings.iter_mut().find(|(y, _)| y == x) {
-                Some((_, n)) => *n += 1,
-                None => cell_warnings.push((x.clone(), 1)),
-            }
-        }
     }
-    warnings.extend(cell_warnings.into_iter().map(|(w, n)| {
-        format!("warning: [[long_term]] \"{}\": {w} ({n} of {} sea states)", spec.name, sea_states)
-    }));
+    warnings.extend(
+        run.counted_warnings().into_iter().map(|w| format!("warning: [[long_term]] \"{}\": {w}", spec.name)),
+    );
 
     let fatigue_specs: Vec<(usize, FatigueSpec, f64)> = spec
         .fatigue
@@ -294,10 +288,14 @@ pub fn long_term_stage(
 }
 
 /// The `[[long_term]]` sets of a run (all, or those over the case `case`), each from the
-/// cache `cache` when its key is there. The key: the basis, the set's spec, the case's
-/// spec, name and files, the scatter file, the damping and the coverage policy — a damping
-/// edit re-evaluates every set on the same modes; an edit of another case does not.
-/// Returns the results, the number of sets computed and the seconds spent.
+/// cache `cache` when its key is there, else from the project's disk cache
+/// (`<project>/.deckspec/longterm-*.bin`, [`super::cache::results`]) when `disk.0`, else
+/// computed (and stored there). The key: the basis, the set's spec (with its S-N curves and
+/// the words of its normalisation warnings, which carry their project.toml line), the
+/// case's spec, name and files, the scatter file, the damping and the coverage policy — a
+/// damping edit re-evaluates every set on the same modes; an edit of another case does not.
+/// A disk-cache file that cannot be used adds a notice to `disk.1`. Returns the results, the
+/// number of sets computed and the seconds spent.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn long_term_sets(
     cache: &mut HashMap<String, Arc<LongTermResult>>,
@@ -308,7 +306,11 @@ pub(super) fn long_term_sets(
     xi: &[f64],
     say: &dyn Fn(&str),
     cancel: &Cancel,
+    disk: (bool, &mut Vec<String>),
 ) -> Result<(Vec<Arc<LongTermResult>>, usize, f64), RunStop> {
+    let (disk, notices) = disk;
+    let dir = disk.then(|| project.dir.join(".deckspec"));
+    let keep = project.long_terms.len() + super::cache::results::RESULTS_SPARE;
     let damping = serde_json::to_vec(&project.damping).unwrap_or_default();
     let coverage = serde_json::to_vec(&project.coverage).unwrap_or_default();
     let mut out = Vec::new();
@@ -329,6 +331,7 @@ pub(super) fn long_term_sets(
             .map_err(|e| ProjectError::Input(format!("{}: cannot read: {e}", spec.scatter.display())))?;
         let spec_bytes = serde_json::to_vec(spec).unwrap_or_default();
         let case_bytes = serde_json::to_vec(&sea_case.kind).unwrap_or_default();
+        let spec_warnings = spec.warnings.join("\n");
         let mut parts: Vec<&[u8]> = vec![
             basis_key.as_bytes(),
             &spec_bytes,
@@ -337,6 +340,7 @@ pub(super) fn long_term_sets(
             &coverage,
             sea_case.name.as_bytes(),
             scatter_text.as_bytes(),
+            spec_warnings.as_bytes(),
         ];
         for (_, text) in &files {
             parts.push(text.as_bytes());
@@ -346,12 +350,18 @@ pub(super) fn long_term_sets(
         let r = if let Some(r) = cache.get(&key) {
             Arc::clone(r)
         } else {
-            say(&format!("long-term \"{}\" over case \"{}\"", spec.name, spec.case));
             let t0 = Instant::now();
-            let scatter = (spec.scatter.clone(), scatter_text);
-            let r = Arc::new(long_term_stage(project, spec, sea_case, &files, &scatter, basis, xi)?);
-            seconds += t0.elapsed().as_secs_f64();
-            computed += 1;
+            let (r, fresh) =
+                super::cache::results::through(dir.as_deref(), Kind::LongTerm, &key, keep, notices, || {
+                    say(&format!("long-term \"{}\" over case \"{}\"", spec.name, spec.case));
+                    let scatter = (spec.scatter.clone(), scatter_text.clone());
+                    long_term_stage(project, spec, sea_case, &files, &scatter, basis, xi)
+                })?;
+            if fresh {
+                seconds += t0.elapsed().as_secs_f64();
+                computed += 1;
+            }
+            let r = Arc::new(r);
             cache.insert(key.clone(), Arc::clone(&r));
             r
         };

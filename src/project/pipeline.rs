@@ -1903,11 +1903,17 @@ impl Pipeline {
             let r = if let Some(r) = self.sweeps.get(&key) {
                 Arc::clone(r)
             } else {
-                self.say(&format!("sweep \"{}\" over case \"{}\"", spec.name, spec.case));
                 let t0 = Instant::now();
-                let r = Arc::new(sweep_stage(project, spec, swept, &files, scatter.as_ref(), &basis, &xi)?);
-                t.sweep_s += t0.elapsed().as_secs_f64();
-                self.counters.sweep += 1;
+                let (r, computed) =
+                    super::sweep::through_disk(self.disk_cache, project, &key, &mut notices, || {
+                        self.say(&format!("sweep \"{}\" over case \"{}\"", spec.name, spec.case));
+                        sweep_stage(project, spec, swept, &files, scatter.as_ref(), &basis, &xi)
+                    })?;
+                let r = Arc::new(r);
+                if computed {
+                    t.sweep_s += t0.elapsed().as_secs_f64();
+                    self.counters.sweep += 1;
+                }
                 self.sweeps.insert(key.clone(), Arc::clone(&r));
                 r
             };
@@ -1921,7 +1927,17 @@ impl Pipeline {
                 p(m);
             }
         };
-        let lt = long_term_sets(&mut self.long_terms, project, case, &basis_key, &basis, &xi, &say, cancel);
+        let lt = long_term_sets(
+            &mut self.long_terms,
+            project,
+            case,
+            &basis_key,
+            &basis,
+            &xi,
+            &say,
+            cancel,
+            (self.disk_cache, &mut notices),
+        );
         self.progress = progress;
         let (long_term, computed, seconds) = lt?;
         self.counters.long_term += computed;

@@ -90,6 +90,21 @@ pub struct SeaStateRun {
     pub deck_kernels: usize,
 }
 
+impl SeaStateRun {
+    /// The states' distinct warnings, in the order they first appear, each followed by the
+    /// number of states it came from: `"… (n of N sea states)"`.
+    pub fn counted_warnings(&self) -> Vec<String> {
+        let mut counted: Vec<(&str, usize)> = Vec::new();
+        for w in self.states.iter().flat_map(|s| &s.warnings) {
+            match counted.iter_mut().find(|(x, _)| x == w) {
+                Some((_, n)) => *n += 1,
+                None => counted.push((w, 1)),
+            }
+        }
+        counted.into_iter().map(|(w, n)| format!("{w} ({n} of {} sea states)", self.states.len())).collect()
+    }
+}
+
 struct Prepared {
     case: CaseSpec,
     spectrum: WaveSpectrum,

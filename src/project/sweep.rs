@@ -126,7 +126,6 @@ struct PointResult {
     overlap_percent: Stat,
     /// Davenport expected maximum of |y| per basis output.
     expected_max: Vec<Option<f64>>,
-    warnings: Vec<String>,
 }
 
 /// The corner cells of the cells run: (first row, last row) × (first column, last column)
@@ -146,6 +145,25 @@ pub(super) fn corners(cells: &[(usize, usize)]) -> Vec<(usize, usize)> {
         }
     }
     out
+}
+
+/// A sweep's result through the project's disk cache (`<project>/.deckspec/sweep-*.bin`,
+/// [`super::cache::results`]) when `disk`: loaded for the in-memory key `key` (which holds
+/// everything the result depends on: see the pipeline), else `compute`d and stored; the
+/// files beyond the project's sweeps and [`RESULTS_SPARE`] are pruned. Returns the result and
+/// whether it was computed.
+///
+/// [`RESULTS_SPARE`]: super::cache::results::RESULTS_SPARE
+pub(super) fn through_disk(
+    disk: bool,
+    project: &Project,
+    key: &str,
+    notices: &mut Vec<String>,
+    compute: impl FnOnce() -> Result<SweepResult, ProjectError>,
+) -> Result<(SweepResult, bool), ProjectError> {
+    use super::cache::results::{self, Kind, RESULTS_SPARE};
+    let dir = disk.then(|| project.dir.join(".deckspec"));
+    results::through(dir.as_deref(), Kind::Sweep, key, project.sweeps.len() + RESULTS_SPARE, notices, compute)
 }
 
 /// Sweep stage: runs every sea state of `spec` over `case` (a sea case) on `basis`. `files`
@@ -232,6 +250,7 @@ pub fn sweep_stage(
         super::seastate::Want { corners: &corner_index, overlap: true },
         &at,
     )?;
+    let warnings = run.counted_warnings();
     let results: Vec<((usize, usize), PointResult)> = cells
         .iter()
         .zip(run.states)
@@ -248,7 +267,7 @@ pub fn sweep_stage(
                 })
                 .collect();
             let overlap = st.overlap_percent.unwrap_or_else(|| Stat::na("not computed"));
-            (c, PointResult { overlap_percent: overlap, expected_max, warnings: st.warnings })
+            (c, PointResult { overlap_percent: overlap, expected_max })
         })
         .collect();
     let kernels_built = run.deck_kernels;
@@ -258,7 +277,6 @@ pub fn sweep_stage(
     let mut components: Vec<SweepMatrix> = Vec::new();
     // Worst per ([[output]], unit): a base_force output has N and N·m components.
     let mut worst: Vec<(usize, SweepMatrix)> = Vec::new();
-    let mut warnings: Vec<(String, usize)> = Vec::new();
     for ((i, j), r) in &results {
         overlap[*i][*j] = r.overlap_percent.value();
         for (k, (o, &v)) in basis.outputs.iter().zip(&r.expected_max).enumerate() {
@@ -284,12 +302,6 @@ pub fn sweep_stage(
                 *cell = Some(cell.map_or(v, |c: f64| c.max(v)));
             }
         }
-        for w in &r.warnings {
-            match warnings.iter_mut().find(|(x, _)| x == w) {
-                Some((_, n)) => *n += 1,
-                None => warnings.push((w.clone(), 1)),
-            }
-        }
     }
     let design_index =
         on_axis(&rows.values, design.0).zip(on_axis(&columns.values, design.1)).map(|(i, j)| [i, j]);
@@ -310,9 +322,6 @@ pub fn sweep_stage(
             worst.into_iter().map(|(_, w)| w).collect()
         },
         expected_max: components,
-        warnings: warnings
-            .into_iter()
-            .map(|(w, n)| format!("{w} ({n} of {} sea states)", results.len()))
-            .collect(),
+        warnings,
     })
 }

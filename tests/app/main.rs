@@ -17,6 +17,7 @@ mod project_preload;
 mod project_section_forces;
 mod project_shell_stress;
 mod project_sweep;
+mod results_cache;
 mod sample_projects;
 mod sea_state;
 mod tui;
