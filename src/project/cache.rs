@@ -69,7 +69,7 @@ pub fn store(dir: &Path, key: &str, modes: &ModeSet) -> std::io::Result<()> {
     for j in 0..v {
         put_f64s(&mut payload, modes.phi.col_as_slice(j));
     }
-    write_framed(dir, &cache_path(dir, key), MAGIC, CACHE_VERSION, key, &payload)
+    write_framed(dir, &cache_path(dir, key), *MAGIC, CACHE_VERSION, key, &payload)
 }
 
 /// Writes the cache file `path` (in `dir`) atomically (temp file + rename): `magic`, the
@@ -77,14 +77,14 @@ pub fn store(dir: &Path, key: &str, modes: &ModeSet) -> std::io::Result<()> {
 pub(crate) fn write_framed(
     dir: &Path,
     path: &Path,
-    magic: &[u8; 8],
+    magic: [u8; 8],
     version: u32,
     key: &str,
     payload: &[u8],
 ) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let mut file = Vec::with_capacity(payload.len() + 80);
-    file.extend_from_slice(magic);
+    file.extend_from_slice(&magic);
     file.extend_from_slice(&version.to_le_bytes());
     file.extend_from_slice(key.as_bytes());
     file.extend_from_slice(blake3::hash(payload).as_bytes());
@@ -106,7 +106,7 @@ pub(crate) fn write_framed(
 /// payload hash.
 pub(crate) fn read_framed(
     path: &Path,
-    magic: &[u8; 8],
+    magic: [u8; 8],
     version: u32,
     key: &str,
     what: &str,
@@ -120,7 +120,7 @@ pub(crate) fn read_framed(
         Err(e) => return Err(CacheMiss::Corrupt(format!("{}: {e}", path.display()))),
     }
     let mut r = Reader::new(&bytes);
-    if r.take(8)? != magic {
+    if r.take(8)? != magic.as_slice() {
         return Err(CacheMiss::Corrupt(format!("not a deckspec {what}")));
     }
     let found = r.u32()?;
@@ -140,7 +140,7 @@ pub(crate) fn read_framed(
 
 /// Loads the modes for `key`, checking magic, version, key and payload hash.
 pub fn load(dir: &Path, key: &str) -> Result<ModeSet, CacheMiss> {
-    let payload = read_framed(&cache_path(dir, key), MAGIC, CACHE_VERSION, key, "mode cache")?;
+    let payload = read_framed(&cache_path(dir, key), *MAGIC, CACHE_VERSION, key, "mode cache")?;
     let mut r = Reader::new(&payload);
     let n = r.u64()? as usize;
     let v = r.u64()? as usize;

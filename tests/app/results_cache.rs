@@ -147,6 +147,10 @@ fn edit(path: &Path, from: &str, to: &str) {
     std::fs::write(path, text.replacen(from, to, 1)).expect("write");
 }
 
+/// What is edited, in which file, from, to, and the (sweeps, sets) a fresh pipeline then
+/// recomputes.
+type Edit<'a> = (&'a str, PathBuf, &'a str, &'a str, (usize, usize));
+
 /// Sweeps and sets computed by a fresh pipeline.
 fn recomputed(p: &Pipeline) -> (usize, usize) {
     (p.counters.sweep, p.counters.long_term)
@@ -193,7 +197,7 @@ fn every_edit_the_numbers_depend_on_misses_and_another_case_hits() {
     let toml = dir.join("project.toml");
     fresh_run(&dir);
     // (what, file, from, to, (sweeps, sets) recomputed)
-    let edits: [(&str, PathBuf, &str, &str, (usize, usize)); 6] = [
+    let edits: [Edit; 6] = [
         ("another case's name", toml.clone(), "name = \"other\"", "name = \"another\"", (0, 0)),
         ("damping", toml.clone(), "constant = 0.02", "constant = 0.03", (2, 1)),
         (
@@ -255,7 +259,7 @@ fn a_corrupt_or_truncated_file_is_a_miss_with_a_notice_and_the_result_is_right()
     assert!(r2.notices.is_empty(), "{:?}", r2.notices);
     // A file too short for its header, and one of another kind renamed into place.
     std::fs::write(&set, b"DSLT").expect("write");
-    std::fs::copy(files(&dir, "sweep-").remove(1), &files(&dir, "sweep-").remove(0)).expect("copy");
+    std::fs::copy(files(&dir, "sweep-").remove(1), files(&dir, "sweep-").remove(0)).expect("copy");
     let (p3, r3) = fresh_run(&dir);
     assert_eq!(recomputed(&p3), (1, 1));
     assert_eq!(r3.notices.len(), 2, "{:?}", r3.notices);

@@ -68,10 +68,10 @@ impl Kind {
             Kind::LongTerm => "longterm-",
         }
     }
-    fn magic(self) -> &'static [u8; 8] {
+    fn magic(self) -> [u8; 8] {
         match self {
-            Kind::Sweep => b"DSSWEEP\0",
-            Kind::LongTerm => b"DSLTERM\0",
+            Kind::Sweep => *b"DSSWEEP\0",
+            Kind::LongTerm => *b"DSLTERM\0",
         }
     }
     /// The cache's name in messages.
