@@ -285,6 +285,30 @@ fn the_layout_reads_back_what_it_wrote_and_rejects_what_it_did_not() {
     assert_eq!(results::load_sweep(&cache, "k").expect("load"), *sweep);
     assert_eq!(results::load_long_term(&cache, "k").expect("load"), *set);
     assert_eq!(results::load_sweep(&cache, "j").err(), Some(deckspec::project::cache::CacheMiss::Absent));
+    // Every f64 read back as its bits: NaN, −0, a subnormal and ∞ too.
+    let mut odd = sweep.clone();
+    odd.overlap_percent[0] =
+        vec![Some(f64::NAN), Some(-0.0), Some(f64::MIN_POSITIVE / 3.0), Some(f64::INFINITY)];
+    results::store_sweep(&cache, "odd", &odd).expect("store");
+    let back = results::load_sweep(&cache, "odd").expect("load");
+    let bits = |r: &deckspec::project::sweep::SweepResult| -> Vec<Option<u64>> {
+        r.overlap_percent.iter().flatten().map(|x| x.map(f64::to_bits)).collect()
+    };
+    assert_eq!(bits(&back), bits(&odd));
+    // A payload with a sound checksum that claims 2⁶⁴ − 1 bytes of name: a miss, not an
+    // allocation (nor a panic).
+    let p = results::path(&cache, results::Kind::Sweep, "big");
+    let payload = u64::MAX.to_le_bytes();
+    let mut file = b"DSSWEEP\0".to_vec();
+    file.extend_from_slice(&results::RESULTS_VERSION.to_le_bytes());
+    file.extend_from_slice(b"big");
+    file.extend_from_slice(blake3::hash(&payload).as_bytes());
+    file.extend_from_slice(&payload);
+    std::fs::write(&p, &file).expect("write");
+    assert_eq!(
+        results::load_sweep(&cache, "big").err(),
+        Some(deckspec::project::cache::CacheMiss::Corrupt("truncated".into()))
+    );
     // A sweep file where a set is looked for: another magic.
     std::fs::copy(
         results::path(&cache, results::Kind::Sweep, "k"),
