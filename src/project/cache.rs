@@ -1,17 +1,20 @@
 //! The on-disk caches of a project (`<project>/.deckspec/`): the mode cache (eigenpairs
 //! keyed by the blake3 hash of everything they depend on, versioned, and verified by a hash
 //! of their own payload, so a stale or corrupted file is detected and rebuilt, never used)
-//! and, with the same framing ([`write_framed`], [`read_framed`]), the sweep and long-term
+//! and, with the same framing ([`framed`]), the sweep and long-term
 //! results ([`results`]).
 
-use std::io::{Read as _, Write as _};
 use std::path::{Path, PathBuf};
 
 use crate::eigen::{EigenStats, ModeSet};
 
+pub mod codec;
+mod framed;
 pub mod results;
 mod wire;
 
+use framed::{read_framed, write_framed};
+pub use wire::CacheMiss;
 use wire::Reader;
 
 /// Format version: bump when the layout or the meaning of the cached values changes.
@@ -33,16 +36,6 @@ pub fn key_salt() -> String {
     )
 }
 const MAGIC: &[u8; 8] = b"DSMODES\0";
-
-/// Why a cache file was not used.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum CacheMiss {
-    /// No file for this key.
-    Absent,
-    /// The file exists but is unreadable, truncated, of another version or fails its
-    /// checksum; it will be rebuilt.
-    Corrupt(String),
-}
 
 /// Path of the cache file for `key` (a hex blake3 hash) inside `dir`.
 pub fn cache_path(dir: &Path, key: &str) -> PathBuf {
@@ -70,72 +63,6 @@ pub fn store(dir: &Path, key: &str, modes: &ModeSet) -> std::io::Result<()> {
         put_f64s(&mut payload, modes.phi.col_as_slice(j));
     }
     write_framed(dir, &cache_path(dir, key), *MAGIC, CACHE_VERSION, key, &payload)
-}
-
-/// Writes the cache file `path` (in `dir`) atomically (temp file + rename): `magic`, the
-/// format `version`, the `key`, the blake3 hash of `payload`, `payload`.
-pub(crate) fn write_framed(
-    dir: &Path,
-    path: &Path,
-    magic: [u8; 8],
-    version: u32,
-    key: &str,
-    payload: &[u8],
-) -> std::io::Result<()> {
-    std::fs::create_dir_all(dir)?;
-    let mut file = Vec::with_capacity(payload.len() + 80);
-    file.extend_from_slice(&magic);
-    file.extend_from_slice(&version.to_le_bytes());
-    file.extend_from_slice(key.as_bytes());
-    file.extend_from_slice(blake3::hash(payload).as_bytes());
-    file.extend_from_slice(payload);
-    // A per-process temporary name: two runs storing the same key at once must not write
-    // into one temporary file (the loser's rename would publish a torn file).
-    let stem = path.file_stem().map_or_else(|| key.to_string(), |s| s.to_string_lossy().into_owned());
-    let tmp = dir.join(format!("{stem}.{}.tmp", std::process::id()));
-    {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(&file)?;
-        f.sync_all()?;
-    }
-    std::fs::rename(tmp, path)
-}
-
-/// Reads a cache file written by [`write_framed`] and returns its payload, after checking
-/// the magic (`what` names the kind of cache in the message), the version, the key and the
-/// payload hash.
-pub(crate) fn read_framed(
-    path: &Path,
-    magic: [u8; 8],
-    version: u32,
-    key: &str,
-    what: &str,
-) -> Result<Vec<u8>, CacheMiss> {
-    let mut bytes = Vec::new();
-    match std::fs::File::open(path) {
-        Ok(mut f) => {
-            f.read_to_end(&mut bytes).map_err(|e| CacheMiss::Corrupt(format!("{}: {e}", path.display())))?;
-        }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Err(CacheMiss::Absent),
-        Err(e) => return Err(CacheMiss::Corrupt(format!("{}: {e}", path.display()))),
-    }
-    let mut r = Reader::new(&bytes);
-    if r.take(8)? != magic.as_slice() {
-        return Err(CacheMiss::Corrupt(format!("not a deckspec {what}")));
-    }
-    let found = r.u32()?;
-    if found != version {
-        return Err(CacheMiss::Corrupt(format!("cache version {found}, expected {version}")));
-    }
-    if r.take(key.len())? != key.as_bytes() {
-        return Err(CacheMiss::Corrupt("key mismatch".into()));
-    }
-    let stored_hash = r.take(32)?.to_vec();
-    let payload = bytes.split_off(r.position());
-    if blake3::hash(&payload).as_bytes()[..] != stored_hash[..] {
-        return Err(CacheMiss::Corrupt("checksum mismatch".into()));
-    }
-    Ok(payload)
 }
 
 /// Loads the modes for `key`, checking magic, version, key and payload hash.

@@ -3,15 +3,15 @@
 
 //!
 //! [`spec`] holds the types, [`parse`] the parser of the tables as written, [`output`] that of
-//! the `[[output]]` tables, [`ctx`] the positions and messages, [`preload`] `[model] preload`.
+//! the `[[output]]` tables, [`ctx`] the positions and messages, [`preload`] `[model] preload`, [`longterm`] the `[[long_term]]` and `[[sn_curve]]` tables.
 
 mod ctx;
+mod longterm;
 mod output;
 mod parse;
 mod preload;
 mod spec;
 
-pub(super) use ctx::Ctx;
 pub use ctx::regular_file;
 pub use parse::{load, parse};
 pub use spec::*;

@@ -46,10 +46,7 @@
 //! probability 0 is not run. Peaks are counted with Rice's distribution of the maxima of |y|
 //! (both signs, at twice the peak rate), as the cases report E[max |y|].
 
-mod spec;
-
-pub use spec::{FatigueRequest, LongTermSpec};
-pub(super) use spec::{RawLongTerm, RawSnCurve, sn_curves, spec};
+pub use super::file::{FatigueRequest, LongTermSpec};
 
 use std::collections::HashMap;
 use std::path::PathBuf;

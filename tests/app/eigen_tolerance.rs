@@ -48,7 +48,8 @@ fn run_at(dir: &Path, tol: f64, sweeps: bool) -> (serde_json::Value, usize, f64)
     let stem = files[0].file_stem().and_then(|s| s.to_str()).expect("name");
     let key = stem.strip_prefix("modes-").expect("modes- prefix").to_string();
     assert!(project.model.preload.is_none(), "a preload would enter the modes here too");
-    let mut model = deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model.expect("parse");
+    let mut model =
+        deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model.expect("parse");
     model.mass_formulation = project.model.mass;
     let eigen = EigenOptions {
         modes: project.model.modes,

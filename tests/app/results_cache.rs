@@ -7,7 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use deckspec::project::cache::results;
+use deckspec::project::cache::{codec, results};
 use deckspec::project::{Pipeline, RunResult, load};
 
 use crate::common::STRIP_INP;
@@ -280,17 +280,17 @@ fn the_layout_reads_back_what_it_wrote_and_rejects_what_it_did_not() {
     let r = computed(&dir);
     let cache = dir.join("cache");
     let (sweep, set) = (&*r.sweeps[0], &*r.long_term[0]);
-    results::store_sweep(&cache, "k", sweep).expect("store");
-    results::store_long_term(&cache, "k", set).expect("store");
-    assert_eq!(results::load_sweep(&cache, "k").expect("load"), *sweep);
-    assert_eq!(results::load_long_term(&cache, "k").expect("load"), *set);
-    assert_eq!(results::load_sweep(&cache, "j").err(), Some(deckspec::project::cache::CacheMiss::Absent));
+    codec::store_sweep(&cache, "k", sweep).expect("store");
+    codec::store_long_term(&cache, "k", set).expect("store");
+    assert_eq!(codec::load_sweep(&cache, "k").expect("load"), *sweep);
+    assert_eq!(codec::load_long_term(&cache, "k").expect("load"), *set);
+    assert_eq!(codec::load_sweep(&cache, "j").err(), Some(deckspec::project::cache::CacheMiss::Absent));
     // Every f64 read back as its bits: NaN, −0, a subnormal and ∞ too.
     let mut odd = sweep.clone();
     odd.overlap_percent[0] =
         vec![Some(f64::NAN), Some(-0.0), Some(f64::MIN_POSITIVE / 3.0), Some(f64::INFINITY)];
-    results::store_sweep(&cache, "odd", &odd).expect("store");
-    let back = results::load_sweep(&cache, "odd").expect("load");
+    codec::store_sweep(&cache, "odd", &odd).expect("store");
+    let back = codec::load_sweep(&cache, "odd").expect("load");
     let bits = |r: &deckspec::project::sweep::SweepResult| -> Vec<Option<u64>> {
         r.overlap_percent.iter().flatten().map(|x| x.map(f64::to_bits)).collect()
     };
@@ -306,7 +306,7 @@ fn the_layout_reads_back_what_it_wrote_and_rejects_what_it_did_not() {
     file.extend_from_slice(&payload);
     std::fs::write(&p, &file).expect("write");
     assert_eq!(
-        results::load_sweep(&cache, "big").err(),
+        codec::load_sweep(&cache, "big").err(),
         Some(deckspec::project::cache::CacheMiss::Corrupt("truncated".into()))
     );
     // A sweep file where a set is looked for: another magic.
@@ -316,7 +316,7 @@ fn the_layout_reads_back_what_it_wrote_and_rejects_what_it_did_not() {
     )
     .expect("copy");
     assert_eq!(
-        results::load_long_term(&cache, "k").err(),
+        codec::load_long_term(&cache, "k").err(),
         Some(deckspec::project::cache::CacheMiss::Corrupt("not a deckspec long-term cache".into()))
     );
     // Another format version.
@@ -325,7 +325,7 @@ fn the_layout_reads_back_what_it_wrote_and_rejects_what_it_did_not() {
     bytes[8..12].copy_from_slice(&99u32.to_le_bytes());
     std::fs::write(&p, &bytes).expect("write");
     assert_eq!(
-        results::load_sweep(&cache, "k").err(),
+        codec::load_sweep(&cache, "k").err(),
         Some(deckspec::project::cache::CacheMiss::Corrupt(format!(
             "cache version 99, expected {}",
             results::RESULTS_VERSION

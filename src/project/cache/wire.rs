@@ -6,7 +6,15 @@
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use super::CacheMiss;
+/// Why a cache file was not used.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CacheMiss {
+    /// No file for this key.
+    Absent,
+    /// The file exists but is unreadable, truncated, of another version or fails its
+    /// checksum; it will be rebuilt.
+    Corrupt(String),
+}
 
 fn truncated() -> CacheMiss {
     CacheMiss::Corrupt("truncated".into())

@@ -32,9 +32,9 @@ struct RawProject {
     #[serde(rename = "sweep", default)]
     sweeps: Vec<Spanned<RawSweep>>,
     #[serde(rename = "long_term", default)]
-    long_terms: Vec<Spanned<crate::project::longterm::RawLongTerm>>,
+    long_terms: Vec<Spanned<super::longterm::RawLongTerm>>,
     #[serde(rename = "sn_curve", default)]
-    sn_curves: Vec<Spanned<crate::project::longterm::RawSnCurve>>,
+    sn_curves: Vec<Spanned<super::longterm::RawSnCurve>>,
 }
 
 #[derive(Deserialize)]
@@ -210,10 +210,10 @@ pub fn parse(dir: &Path, file: &Path, text: &str) -> Result<Project, ProjectErro
         }
         sweeps.push(sw);
     }
-    let sn_curves = crate::project::longterm::sn_curves(&cx, &raw.sn_curves)?;
-    let mut long_terms: Vec<crate::project::longterm::LongTermSpec> = Vec::new();
+    let sn_curves = super::longterm::sn_curves(&cx, &raw.sn_curves)?;
+    let mut long_terms: Vec<super::spec::LongTermSpec> = Vec::new();
     for l in &raw.long_terms {
-        let spec = crate::project::longterm::spec(&cx, l, &cases, &outputs, &sn_curves)?;
+        let spec = super::longterm::spec(&cx, l, &cases, &outputs, &sn_curves)?;
         if long_terms.iter().any(|x| x.name == spec.name) {
             return Err(
                 cx.err_at(&l.span(), format!("[[long_term]] \"{}\": duplicate long-term name", spec.name))

@@ -6,7 +6,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::{Dof, MassFormulation};
 use crate::response::damping::Damping;
+use crate::response::fatigue::damage::DamageMethod;
+use crate::response::fatigue::sn::SnCurve;
 use crate::response::grid::CoveragePolicy;
+use crate::response::longterm::{Exposure, HeadingDistribution};
 
 /// Knots → m/s.
 pub const KNOT_M_S: f64 = 1852.0 / 3600.0;
@@ -282,7 +285,7 @@ pub struct Project {
     /// `[[sweep]]`s (none by default).
     pub sweeps: Vec<SweepSpec>,
     /// `[[long_term]]` sets (none by default; [`super::longterm`]).
-    pub long_terms: Vec<crate::project::longterm::LongTermSpec>,
+    pub long_terms: Vec<LongTermSpec>,
 }
 
 impl Project {
@@ -357,6 +360,48 @@ pub struct PreloadLoad {
     pub target: PreloadTarget,
     pub force: [f64; 3],
     pub moment: [f64; 3],
+    #[serde(skip)]
+    pub loc: Loc,
+}
+
+/// A fatigue request of one `[[output]]` (all its components).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FatigueRequest {
+    /// The `[[output]]` name.
+    pub output: String,
+    /// The S-N curve.
+    pub curve: SnCurve,
+    /// Stress concentration factor.
+    pub scf: f64,
+    /// Thickness for the thickness correction (m).
+    pub thickness_m: Option<f64>,
+    /// Reported method.
+    pub method: DamageMethod,
+    /// Design fatigue factor: allowable damage 1/DFF.
+    pub design_fatigue_factor: f64,
+    #[serde(skip)]
+    pub loc: Loc,
+}
+
+/// One validated `[[long_term]]`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LongTermSpec {
+    pub name: String,
+    /// The sea case (its name).
+    pub case: String,
+    /// The scatter-diagram CSV.
+    pub scatter: PathBuf,
+    /// Headings and their probabilities (normalised).
+    pub headings: HeadingDistribution,
+    /// Design life and operational fraction.
+    pub exposure: Exposure,
+    /// Return periods (calendar years).
+    pub return_periods_years: Vec<f64>,
+    /// Fatigue requests.
+    pub fatigue: Vec<FatigueRequest>,
+    /// What was normalised (`file:line:col: warning: …`).
+    #[serde(skip)]
+    pub warnings: Vec<String>,
     #[serde(skip)]
     pub loc: Loc,
 }

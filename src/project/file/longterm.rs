@@ -1,58 +1,15 @@
 //! The `[[long_term]]` and `[[sn_curve]]` tables of `project.toml`, validated against the
 //! project's cases and outputs (the table layout: [`super`]).
 
-use std::path::PathBuf;
-
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use toml::Spanned;
 
-use super::super::ProjectError;
-use super::super::file::{CaseKind, CaseSpec, Ctx, Loc, OutputQuantity, OutputSpec};
+use super::ctx::Ctx;
+use super::spec::{CaseKind, CaseSpec, FatigueRequest, LongTermSpec, OutputQuantity, OutputSpec};
+use crate::project::ProjectError;
 use crate::response::fatigue::damage::DamageMethod;
 use crate::response::fatigue::sn::{Environment, SnCurve};
 use crate::response::longterm::{DEFAULT_RETURN_PERIODS_YEARS, Exposure, HeadingDistribution};
-
-/// A fatigue request of one `[[output]]` (all its components).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FatigueRequest {
-    /// The `[[output]]` name.
-    pub output: String,
-    /// The S-N curve.
-    pub curve: SnCurve,
-    /// Stress concentration factor.
-    pub scf: f64,
-    /// Thickness for the thickness correction (m).
-    pub thickness_m: Option<f64>,
-    /// Reported method.
-    pub method: DamageMethod,
-    /// Design fatigue factor: allowable damage 1/DFF.
-    pub design_fatigue_factor: f64,
-    #[serde(skip)]
-    pub loc: Loc,
-}
-
-/// One validated `[[long_term]]`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct LongTermSpec {
-    pub name: String,
-    /// The sea case (its name).
-    pub case: String,
-    /// The scatter-diagram CSV.
-    pub scatter: PathBuf,
-    /// Headings and their probabilities (normalised).
-    pub headings: HeadingDistribution,
-    /// Design life and operational fraction.
-    pub exposure: Exposure,
-    /// Return periods (calendar years).
-    pub return_periods_years: Vec<f64>,
-    /// Fatigue requests.
-    pub fatigue: Vec<FatigueRequest>,
-    /// What was normalised (`file:line:col: warning: …`).
-    #[serde(skip)]
-    pub warnings: Vec<String>,
-    #[serde(skip)]
-    pub loc: Loc,
-}
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
