@@ -148,6 +148,24 @@ dof = "ux"
     (tmp, dir)
 }
 
+/// The modal basis of the project in `dir`, through the stages the pipeline runs (parse,
+/// modes, basis).
+fn basis_of(dir: &Path) -> deckspec::modal::ModalBasis {
+    let project = load(dir).expect("project");
+    let model =
+        deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model.expect("model");
+    let analysis = deckspec::project::stage::modes_stage(
+        &project,
+        &model,
+        &mut None,
+        &mut StageCounters::default(),
+        &|_| {},
+    )
+    .expect("modes");
+    let (basis, _) = deckspec::project::stage::basis_stage(&project, &model, &analysis).expect("basis");
+    basis
+}
+
 fn run(dir: &Path) -> RunResult {
     let mut p = Pipeline::new();
     p.disk_cache = false;
@@ -240,18 +258,7 @@ fn quasi_static_root_forces_equal_the_inertia_resultant() {
     // above the root carries the d'Alembert load −m_i a at each mass, so the root shear is
     // −a Σm_i and the root moment −a Σm_i z_i (the beam's own 1e-5 kg/m is negligible: 1e-7).
     let (_tmp, dir) = project("");
-    let project = load(&dir).expect("project");
-    let model =
-        deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model.expect("model");
-    let analysis = deckspec::project::stage::modes_stage(
-        &project,
-        &model,
-        &mut None,
-        &mut StageCounters::default(),
-        &|_| {},
-    )
-    .expect("modes");
-    let (basis, _) = deckspec::project::stage::basis_stage(&project, &model, &analysis).expect("basis");
+    let basis = basis_of(&dir);
     let a = 1.5;
     let qs = |name: &str| -> f64 {
         let o = basis.outputs.iter().find(|o| o.name == name).expect("output");
@@ -421,18 +428,7 @@ fn truss_axial_force_takes_its_stiffness_share_and_has_no_other_component() {
     // d'Alembert load −m·a (compression in both members) splits by axial stiffness; the bar
     // has EA/3 of the total (area 0.005 of 0.015 m², same E).
     let (_tmp, dir) = truss_project("element = 2\nquantity = \"section_force\"");
-    let project = load(&dir).expect("project");
-    let model =
-        deckspec::project::stage::parse_stage(&project.model.file, Preread::default()).model.expect("model");
-    let analysis = deckspec::project::stage::modes_stage(
-        &project,
-        &model,
-        &mut None,
-        &mut StageCounters::default(),
-        &|_| {},
-    )
-    .expect("modes");
-    let (basis, _) = deckspec::project::stage::basis_stage(&project, &model, &analysis).expect("basis");
+    let basis = basis_of(&dir);
     let names: Vec<&str> = basis.outputs.iter().map(|o| o.name.as_str()).collect();
     assert_eq!(names, ["bar N"]);
     let a = 2.0;
