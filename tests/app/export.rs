@@ -17,7 +17,6 @@ use deckspec::report::{self as figures, FigureContext, View};
 
 use crate::common::tutorial_copy;
 use deckspec::response::grid::CoveragePolicy;
-use image::RgbImage;
 
 const DATE: &str = "2026-01-02";
 /// Small figures keep the debug-build tests fast; the size logic is the same at any size.
@@ -43,8 +42,56 @@ fn case_index(name: &str) -> usize {
     tutorial().cases.iter().position(|c| c.name == name).expect("tutorial case")
 }
 
+/// One RGB pixel of a decoded PNG.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Px([u8; 3]);
+
+/// A decoded 8-bit RGB image (our PNGs are written as 8-bit RGB by `export::render_png`;
+/// the `png` crate the product already uses reads them, so the tests need no image crate).
+struct RgbImage {
+    width: u32,
+    height: u32,
+    pixels: Vec<Px>,
+}
+
+impl RgbImage {
+    fn width(&self) -> u32 {
+        self.width
+    }
+
+    fn height(&self) -> u32 {
+        self.height
+    }
+
+    fn get_pixel(&self, x: u32, y: u32) -> &Px {
+        assert!(x < self.width && y < self.height, "pixel ({x}, {y}) outside {}×{}", self.width, self.height);
+        &self.pixels[(y * self.width + x) as usize]
+    }
+
+    fn pixels(&self) -> impl Iterator<Item = &Px> {
+        self.pixels.iter()
+    }
+}
+
 fn decode(bytes: &[u8]) -> RgbImage {
-    image::load_from_memory_with_format(bytes, image::ImageFormat::Png).expect("a valid PNG").to_rgb8()
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+    let mut reader = decoder.read_info().expect("a valid PNG header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("a PNG size that fits in memory")];
+    let info = reader.next_frame(&mut buf).expect("a valid PNG frame");
+    assert_eq!(info.bit_depth, png::BitDepth::Eight, "8-bit samples after STRIP_16");
+    let channels = match info.color_type {
+        png::ColorType::Rgb => 3,
+        png::ColorType::Rgba => 4,
+        other => panic!("PNG colour type {other:?}: the export writes RGB"),
+    };
+    let pixels = (0..info.height as usize)
+        .flat_map(|y| {
+            let line = &buf[y * info.line_size..][..info.width as usize * channels];
+            line.chunks_exact(channels).map(|c| Px([c[0], c[1], c[2]])).collect::<Vec<_>>()
+        })
+        .collect();
+    RgbImage { width: info.width, height: info.height, pixels }
 }
 
 fn render(fig: &Figure, opts: &RenderOptions) -> (RgbImage, Layout) {
@@ -53,7 +100,7 @@ fn render(fig: &Figure, opts: &RenderOptions) -> (RgbImage, Layout) {
     (img, png.layout)
 }
 
-fn is_white(p: image::Rgb<u8>) -> bool {
+fn is_white(p: Px) -> bool {
     p.0.iter().all(|&c| c >= 250)
 }
 
@@ -78,7 +125,7 @@ fn row(a: &Axis, r: PixelRect, v: f64) -> f64 {
     f64::from(r.y1 - 1) - a.fraction(v) * f64::from(r.y1 - r.y0 - 1)
 }
 
-fn near(p: image::Rgb<u8>, c: [u8; 3], tol: i32) -> bool {
+fn near(p: Px, c: [u8; 3], tol: i32) -> bool {
     p.0.iter().zip(c).all(|(&a, b)| (i32::from(a) - i32::from(b)).abs() <= tol)
 }
 
