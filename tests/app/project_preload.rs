@@ -367,3 +367,25 @@ fn the_b577_crane_keeps_its_generated_rope_tensions_linear_statics_cannot_carry_
          give such ropes their tension by *INITIAL CONDITIONS, TYPE=STRESS)"
     );
 }
+
+/// A deck's `*FREQUENCY` band (`N, lower, upper`) is `deckspec modes`' business: the project
+/// still solves the lowest `[model] modes` from 0 Hz (the pendulum pair at 0.158 Hz lies
+/// below this band's 0.5 Hz lower bound and is kept) and says so in a note, naming the file.
+#[test]
+fn a_decks_frequency_band_is_named_in_a_note_and_the_lowest_modes_are_solved() {
+    let (_t, dir) = hang_project("preload = { gravity = [0.0, 0.0, -9.80665] }");
+    let inp = dir.join("hang.inp");
+    let text = std::fs::read_to_string(&inp).expect("read");
+    std::fs::write(&inp, text.replace("*FREQUENCY\n3\n", "*FREQUENCY\n3, 0.5, 80.\n")).expect("write");
+    let project = load(&dir).expect("project loads");
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r = p.run(&project, None).expect("runs");
+    assert_pendulum(&frequencies(&r));
+    let note = format!(
+        "note: {}: the *FREQUENCY band (0.5–80 Hz) is not used by a project: a base-excitation basis needs the \
+         lowest modes, so the 3 lowest are solved ([model] modes in project.toml)",
+        project.model.file.display()
+    );
+    assert!(r.warnings.contains(&note), "warnings: {:#?}", r.warnings);
+}

@@ -90,6 +90,21 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
             outside.join(", ")
         ));
     }
+    if let Some(band) = model.frequency_band {
+        // The deck's band belongs to `deckspec modes`; base excitation needs the lowest modes
+        // (a basis from a lower bound would miss the mass below it), so the project solves
+        // `[model] modes` from 0 Hz. Say so rather than drop the line silently.
+        warnings.push(format!(
+            "note: {}: the *FREQUENCY band ({}) is not used by a project: a base-excitation basis needs the \
+             lowest modes, so the {} lowest are solved ([model] modes in project.toml)",
+            m.file.display(),
+            band.upper_hz.map_or_else(
+                || format!("{} Hz and above", band.lower_hz),
+                |u| format!("{}–{u} Hz", band.lower_hz)
+            ),
+            m.modes
+        ));
+    }
     load_case(project, model)?;
     for o in &project.outputs {
         match &o.target {
