@@ -31,6 +31,49 @@ pub struct ModalBasis {
     pub outputs: Vec<OutputCoefficients>,
 }
 
+/// Directions whose effective-mass sum below this fraction of the total draws a warning.
+pub const MASS_FRACTION_WARNING: f64 = 0.9;
+
+/// Σ_ρ Γ_ρk² above the total mass M_k in direction `direction` (0..6 = x y z rx ry rz):
+/// the modes and the total mass do not belong together.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassExcess {
+    pub direction: usize,
+    pub sum: f64,
+    pub total: f64,
+}
+
+/// The effective-mass checks every modal basis passes, whether its modes were solved here,
+/// loaded from the mode cache or imported from another code (VERIFICATION B5): in each
+/// direction Σ_ρ Γ_ρk² ≤ M_k (1 + `slack`) + 10⁻¹² × the largest translational mass, else
+/// the first direction that exceeds it; and for the translations a warning when the modes
+/// capture less than [`MASS_FRACTION_WARNING`] of the mass (the base forces of a truncated
+/// basis miss the rest). `slack`: the relative excess tolerated (rounding of the inputs).
+pub fn effective_mass_check(
+    participation: &[[f64; 6]],
+    total_mass: &[f64; 6],
+    slack: f64,
+) -> Result<Vec<String>, MassExcess> {
+    let scale = total_mass[..3].iter().fold(0.0, |a: f64, &b| a.max(b));
+    let mut warnings = Vec::new();
+    for (k, &total) in total_mass.iter().enumerate() {
+        let sum: f64 = participation.iter().map(|g| g[k] * g[k]).sum();
+        if sum > total * (1.0 + slack) + 1e-12 * scale {
+            return Err(MassExcess { direction: k, sum, total });
+        }
+        if k < 3 && total > 0.0 && sum < MASS_FRACTION_WARNING * total {
+            warnings.push(format!(
+                "direction {}: the {} modes capture {:.1} % of the mass (< {:.0} %); take more modes",
+                crate::model::Dof::ALL[k].key(),
+                participation.len(),
+                100.0 * sum / total,
+                100.0 * MASS_FRACTION_WARNING
+            ));
+        }
+    }
+    Ok(warnings)
+}
+
 /// What kind of physical quantity an output is (for units and labels).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

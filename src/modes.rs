@@ -61,8 +61,7 @@ pub struct ModalAnalysis {
     pub timing: Timing,
 }
 
-/// Directions whose effective-mass sum below this fraction draws a warning.
-pub const MASS_FRACTION_WARNING: f64 = 0.9;
+pub use crate::modal::MASS_FRACTION_WARNING;
 
 impl ModalAnalysis {
     /// Runs the analysis from already computed element matrices (`elems[i]` for
@@ -156,34 +155,21 @@ impl ModalAnalysis {
     }
 
     /// Σ m_eff ≤ total mass must hold (B5): a violation is a solver fault; less than 90 %
-    /// in a translation draws a warning.
+    /// in a translation draws a warning ([`crate::modal::effective_mass_check`], the check
+    /// imported modes pass too).
     fn check_effective_mass(mut self) -> Result<Self, AnalysisError> {
-        for k in 0..6 {
-            let total = self.total_mass[k];
-            let sum: f64 = self.participation.iter().map(|g| g[k] * g[k]).sum();
-            let key = crate::model::Dof::ALL[k].key();
-            if sum
-                > total * (1.0 + 1e-8) + 1e-12 * self.total_mass[..3].iter().fold(0.0, |a, &b| f64::max(a, b))
-            {
-                return Err(AnalysisError::SolverFault(format!(
-                    "effective masses in direction {key} sum to {sum:.6e}, more than the total {total:.6e} \
-                     (modes not M-orthonormal)"
-                )));
-            }
-            if k < 3 && total > 0.0 && sum < MASS_FRACTION_WARNING * total {
-                self.warnings.push(Diagnostic::warning(
-                    None,
-                    None,
-                    format!(
-                        "direction {key}: the {} modes capture {:.1} % of the mass (< {:.0} %); take more modes",
-                        self.modes.len(),
-                        100.0 * sum / total,
-                        100.0 * MASS_FRACTION_WARNING
-                    ),
-                ));
+        match crate::modal::effective_mass_check(&self.participation, &self.total_mass, 1e-8) {
+            Err(e) => Err(AnalysisError::SolverFault(format!(
+                "effective masses in direction {} sum to {:.6e}, more than the total {:.6e} (modes not M-orthonormal)",
+                crate::model::Dof::ALL[e.direction].key(),
+                e.sum,
+                e.total
+            ))),
+            Ok(warnings) => {
+                self.warnings.extend(warnings.into_iter().map(|w| Diagnostic::warning(None, None, w)));
+                Ok(self)
             }
         }
-        Ok(self)
     }
 
     /// Natural frequency of mode `i` (Hz).

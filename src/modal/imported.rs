@@ -153,6 +153,9 @@ pub struct ImportedModes {
     pub named: Vec<NamedOutput>,
     /// Notes and warnings of the import (errors stop it instead).
     pub diagnostics: Vec<Diagnostic>,
+    /// The mass-capture warnings among `diagnostics`, replaced when the participation
+    /// factors are (see `check_effective_mass`).
+    mass_warnings: Vec<String>,
 }
 
 /// What an output request asks for (the project's `[[output]]` resolved to one component).
@@ -206,6 +209,7 @@ impl ImportedModes {
             nodes: None,
             named: Vec::new(),
             diagnostics: Vec::new(),
+            mass_warnings: Vec::new(),
         }
     }
 
@@ -388,28 +392,41 @@ impl ImportedModes {
         ));
     }
 
-    /// Σ_ρ Γ_ρk² ≤ total mass in each direction (B5; a small slack for printed tables).
-    fn check_effective_mass(&self) -> Result<(), ModelError> {
-        let (Some(total), true) = (self.total_mass, self.modes.iter().all(|m| m.participation.is_some()))
-        else {
+    /// Σ_ρ Γ_ρk² ≤ total mass in each direction (B5; a small slack for printed tables) and
+    /// the mass-capture warnings: [`crate::modal::effective_mass_check`], the check solved
+    /// and cached modes pass. Run again when the participation factors are recomputed
+    /// (from the model's mass): the capture warnings of the factors it replaced go.
+    fn check_effective_mass(&mut self) -> Result<(), ModelError> {
+        let participation: Option<Vec<[f64; 6]>> = self.modes.iter().map(|m| m.participation).collect();
+        let (Some(total), Some(participation)) = (self.total_mass, participation) else {
             return Ok(());
         };
-        let scale = total[..3].iter().fold(0.0f64, |a, &b| a.max(b));
-        for (k, t) in total.iter().enumerate() {
-            let sum: f64 = self.modes.iter().filter_map(|m| m.participation).map(|g| g[k] * g[k]).sum();
-            if sum > t * (1.0 + EFFECTIVE_MASS_SLACK) + 1e-12 * scale {
-                return Err(ModelError::new(
-                    None,
-                    Some(self.provenance.file.clone()),
-                    format!(
-                        "effective masses in direction {} sum to {sum:.6e}, more than the total mass {t:.6e} \
-                         (participation factors and total mass do not belong together)",
-                        Dof::ALL[k].key()
-                    ),
-                ));
+        match crate::modal::effective_mass_check(&participation, &total, EFFECTIVE_MASS_SLACK) {
+            Err(e) => Err(ModelError::new(
+                None,
+                Some(self.provenance.file.clone()),
+                format!(
+                    "effective masses in direction {} sum to {:.6e}, more than the total mass {:.6e} \
+                     (participation factors and total mass do not belong together)",
+                    Dof::ALL[e.direction].key(),
+                    e.sum,
+                    e.total
+                ),
+            )),
+            Ok(warnings) => {
+                let stale = std::mem::take(&mut self.mass_warnings);
+                self.diagnostics.retain(|d| !(d.severity == Severity::Warning && stale.contains(&d.message)));
+                for w in &warnings {
+                    self.diagnostics.push(Diagnostic::warning(
+                        None,
+                        Some(self.provenance.file.clone()),
+                        w.clone(),
+                    ));
+                }
+                self.mass_warnings = warnings;
+                Ok(())
             }
         }
-        Ok(())
     }
 
     /// Number of (flexible) modes.

@@ -365,3 +365,46 @@ fn shipped_example_reads() {
         assert!(rel(m.modes[j].omega, a.modes.omega(j), a.modes.omega(j)) < 1e-9, "mode {j}");
     }
 }
+
+/// Imported modes pass the mass-capture check solved modes pass (one function,
+/// `modal::effective_mass_check`): the one-mode file captures Γx² = 64 of 100 kg in x and
+/// nothing in y or z, so three warnings with the solved path's words. When the factors are
+/// recomputed from a model's mass, the warnings of the replaced factors go: the mast's ten
+/// modes, written with Γ halved (a quarter of the effective mass, well under 90 %), warn in
+/// every translation; recomputed from the mast's own mass matrix they capture what the
+/// solve captures and the messages are those of the solve.
+#[test]
+fn imported_modes_that_capture_little_mass_are_warned_as_solved_ones_are() {
+    let m = parse_basis_str(&one_mode_file("", ""), "b.json").expect("reads");
+    let warnings: Vec<String> = m.messages().into_iter().filter(|s| s.starts_with("warning:")).collect();
+    assert_eq!(
+        warnings,
+        [
+            "warning: b.json: direction x: the 1 modes capture 64.0 % of the mass (< 90 %); take more modes",
+            "warning: b.json: direction y: the 1 modes capture 0.0 % of the mass (< 90 %); take more modes",
+            "warning: b.json: direction z: the 1 modes capture 0.0 % of the mass (< 90 %); take more modes",
+        ]
+    );
+
+    let (model, a) = mast();
+    let solved: Vec<String> = a
+        .warnings
+        .iter()
+        .map(ToString::to_string)
+        .filter(|w| w.contains("of the mass (< 90 %)"))
+        .map(|w| w.replacen("warning: ", "warning: mast.json: ", 1))
+        .collect();
+    let mut doc: serde_json::Value = serde_json::from_str(&export(&model, &a)).expect("json");
+    for mode in doc["modes"].as_array_mut().expect("modes") {
+        for v in mode["participation"].as_object_mut().expect("Γ").values_mut() {
+            *v = serde_json::json!(v.as_f64().expect("number") / 2.0);
+        }
+    }
+    let mut m = parse_basis_str(&doc.to_string(), "mast.json").expect("reads");
+    let capture = |m: &ImportedModes| -> Vec<String> {
+        m.messages().into_iter().filter(|s| s.contains("of the mass (< 90 %)")).collect()
+    };
+    assert_eq!(capture(&m).len(), 3, "{:?}", m.messages());
+    m.participation_from_model(&model, a.reference).expect("recomputed");
+    assert_eq!(capture(&m), solved, "{:?}", m.messages());
+}
