@@ -29,6 +29,10 @@ pub enum ExportError {
     /// PNG encoding failed.
     #[error("PNG encoding: {0}")]
     Encode(String),
+    /// The file could not be written (the operating system's kind and text: `std::io::Error`
+    /// is neither `Clone` nor `Eq`).
+    #[error("{}: cannot write: {message}", path.display())]
+    Write { path: std::path::PathBuf, kind: std::io::ErrorKind, message: String },
 }
 
 /// Output format.
@@ -151,12 +155,16 @@ pub fn write(
     opts: &RenderOptions,
     format: Format,
     path: &std::path::Path,
-) -> Result<(), String> {
+) -> Result<(), ExportError> {
     let bytes = match format {
-        Format::Png => render_png(figure, opts).map_err(|e| e.to_string())?.bytes,
-        Format::Svg => render_svg(figure, opts).map_err(|e| e.to_string())?.0.into_bytes(),
+        Format::Png => render_png(figure, opts)?.bytes,
+        Format::Svg => render_svg(figure, opts)?.0.into_bytes(),
     };
-    std::fs::write(path, bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+    std::fs::write(path, bytes).map_err(|e| ExportError::Write {
+        path: path.to_path_buf(),
+        kind: e.kind(),
+        message: e.to_string(),
+    })
 }
 
 #[cfg(test)]

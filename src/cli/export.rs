@@ -138,7 +138,7 @@ fn write(
     };
     let path = dir.join(format!("{stem}.{ext}"));
     if let Some(f) = fmt {
-        export::write(fig, opts, f, &path)?;
+        export::write(fig, opts, f, &path).map_err(|e| e.to_string())?;
     } else {
         let s = serde_json::to_string_pretty(fig).map_err(|e| e.to_string())?;
         std::fs::write(&path, s).map_err(|e| format!("{}: cannot write: {e}", path.display()))?;

@@ -36,4 +36,7 @@ pub fn run(args: &TuiArgs, default_dir: fn() -> PathBuf) -> anyhow::Result<()> {
         log_file: args.log.clone(),
         no_braille: args.no_braille,
     })
+    // The anyhow boundary; `{:#}` prints what it printed before (Terminal is transparent, so
+    // the chain is the io error's own, and a key-file error has no source).
+    .map_err(anyhow::Error::from)
 }

@@ -39,7 +39,7 @@ impl Cancel {
 }
 
 /// Why a cancellable run ended without a result.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum RunStop {
     /// A newer request superseded the run.
     Cancelled,

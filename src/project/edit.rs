@@ -78,8 +78,7 @@ fn project_file(dir: &Path) -> PathBuf {
 }
 
 fn read(file: &Path) -> Result<String, ProjectError> {
-    std::fs::read_to_string(file)
-        .map_err(|e| ProjectError::Input(format!("{}: cannot read: {e}", file.display())))
+    std::fs::read_to_string(file).map_err(|e| ProjectError::io(file, "cannot read", e))
 }
 
 fn document(file: &Path, text: &str) -> Result<DocumentMut, ProjectError> {
@@ -91,7 +90,7 @@ fn document(file: &Path, text: &str) -> Result<DocumentMut, ProjectError> {
                 before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1,
             )
         });
-        ProjectError::Input(format!("{}:{line}:{col}: {}", file.display(), e.message()))
+        ProjectError::project_file(format!("{}:{line}:{col}: {}", file.display(), e.message()))
     })
 }
 
@@ -158,7 +157,8 @@ fn set_number(table: &mut dyn TableLike, key: &str, x: f64) {
 }
 
 fn not_finite(what: &str, x: f64) -> Option<ProjectError> {
-    (!x.is_finite()).then(|| ProjectError::Input(format!("refused: {what} = {x} is not a finite number")))
+    (!x.is_finite())
+        .then(|| ProjectError::project_file(format!("refused: {what} = {x} is not a finite number")))
 }
 
 /// The new text of `text` with `[damping]` set to `edit` (not validated).
@@ -175,7 +175,10 @@ pub fn damping_text(file: &Path, text: &str, edit: &DampingEdit) -> Result<Strin
     }
     let mut doc = document(file, text)?;
     let Some(damping) = doc.get_mut("damping").and_then(Item::as_table_like_mut) else {
-        return Err(ProjectError::Input(format!("{}: refused: no [damping] table to edit", file.display())));
+        return Err(ProjectError::project_file(format!(
+            "{}: refused: no [damping] table to edit",
+            file.display()
+        )));
     };
     // Exactly one model may be given: the old one (if another) makes way for the new one,
     // which takes its place and comments.
@@ -262,7 +265,7 @@ pub fn case_text(file: &Path, text: &str, case: &str, fields: &[CaseField]) -> R
         .and_then(Item::as_array_of_tables_mut)
         .and_then(|a| a.iter_mut().find(|t| t.get("name").and_then(Item::as_str) == Some(case)));
     let Some(table) = table else {
-        return Err(ProjectError::Input(format!(
+        return Err(ProjectError::project_file(format!(
             "{}: refused: no [[case]] named \"{case}\" (cases: {})",
             file.display(),
             names().join(", ")
@@ -275,7 +278,7 @@ pub fn case_text(file: &Path, text: &str, case: &str, fields: &[CaseField]) -> R
             CaseField::DurationH(x) => set_number(table, "duration_h", x),
             CaseField::Hs(_) | CaseField::Tp(_) | CaseField::Gamma(_) => {
                 let Some(sea) = table.get_mut("sea").and_then(Item::as_table_like_mut) else {
-                    return Err(ProjectError::Input(format!(
+                    return Err(ProjectError::project_file(format!(
                         "{}: refused: [[case]] \"{case}\" has no sea table ({} applies to sea cases)",
                         file.display(),
                         f.key()
@@ -297,14 +300,12 @@ pub fn case_text(file: &Path, text: &str, case: &str, fields: &[CaseField]) -> R
 
 /// Refuses `text` unless it loads as the project in `dir`.
 fn validate(dir: &Path, file: &Path, text: &str) -> Result<(), ProjectError> {
-    file::parse(dir, file, text)
-        .map(drop)
-        .map_err(|e| ProjectError::Input(format!("refused, the edited file would not load: {e}")))
+    file::parse(dir, file, text).map(drop).map_err(|e| e.within("refused, the edited file would not load"))
 }
 
 /// Writes `text` to `file` atomically (temporary file in the same folder, then rename).
 pub fn write_atomic(file: &Path, text: &str) -> Result<(), ProjectError> {
-    let io = |e: std::io::Error, what: &str| ProjectError::Input(format!("{}: {what}: {e}", file.display()));
+    let io = |e: std::io::Error, what: &'static str| ProjectError::io(file, what, e);
     let name = file.file_name().map_or_else(|| "project.toml".into(), |n| n.to_string_lossy().into_owned());
     let tmp = file.with_file_name(format!(".{name}.deckspec-edit-{}", std::process::id()));
     let result = (|| {

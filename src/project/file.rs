@@ -12,6 +12,6 @@ mod parse;
 mod preload;
 mod spec;
 
-pub use ctx::regular_file;
+pub use ctx::{NotRegular, regular_file};
 pub use parse::{load, parse};
 pub use spec::*;

@@ -83,14 +83,14 @@ pub struct ImportCache {
     pub reads: usize,
 }
 
-fn input(e: impl std::fmt::Display) -> ProjectError {
-    ProjectError::Input(e.to_string())
+fn input(e: crate::model::ModelError) -> ProjectError {
+    e.into()
 }
 
 /// A file's bytes as a [`SourceFile`] (digest of the bytes read now).
 fn source_file(path: &Path) -> Result<SourceFile, ProjectError> {
-    let bytes = crate::input::read_regular(path)
-        .map_err(|e| ProjectError::Input(format!("{}: cannot read: {e}", path.display())))?;
+    let bytes =
+        crate::input::read_regular(path).map_err(|e| ProjectError::io(path, "cannot read", e.into_io()))?;
     Ok(SourceFile {
         path: path.to_path_buf(),
         shown: path.display().to_string(),
@@ -153,10 +153,14 @@ impl ImportCache {
         }
         self.last = None;
         say(&format!("reading the modes of {}", path.display()));
-        let units =
-            spec.units.as_ref().map(crate::input::modal::units::UnitsSpec::resolve).transpose().map_err(
-                |e| ProjectError::Input(format!("{}: [model] units: {e}", project.at(project.model.loc))),
-            )?;
+        let units = spec
+            .units
+            .as_ref()
+            .map(crate::input::modal::units::UnitsSpec::resolve)
+            .transpose()
+            .map_err(|e| {
+                ProjectError::project_file(format!("{}: [model] units: {e}", project.at(project.model.loc)))
+            })?;
         let mut modes = crate::input::modal::read_modes(path, units).map_err(input)?;
         self.reads += 1;
         let json = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json"));
@@ -254,17 +258,17 @@ pub fn basis_stage(
     front: &ImportedFront,
 ) -> Result<(ModalBasis, Vec<Option<f64>>), ProjectError> {
     let modes = &front.modes;
-    let base = modes
-        .basis(&[], project.model.base_point_m)
-        .map_err(|e| ProjectError::Input(format!("{}: [model] basis: {e}", project.at(project.model.loc))))?;
+    let base = modes.basis(&[], project.model.base_point_m).map_err(|e| {
+        ProjectError::from(e).within(format!("{}: [model] basis", project.at(project.model.loc)))
+    })?;
     let mut outputs = Vec::new();
     let mut limits = Vec::new();
     for o in &project.outputs {
-        let at = |e: &dyn std::fmt::Display| {
-            ProjectError::Input(format!("{}: [[output]] \"{}\": {e}", project.at(o.loc), o.name))
+        let at = |e: crate::project::OutputFault| {
+            ProjectError::output(e).within(format!("{}: [[output]] \"{}\"", project.at(o.loc), o.name))
         };
-        let requests = requests(front, o).map_err(|e| at(&e))?;
-        let b = modes.basis(&requests, project.model.base_point_m).map_err(|e| at(&e))?;
+        let requests = requests(front, o).map_err(|e| at(e.into()))?;
+        let b = modes.basis(&requests, project.model.base_point_m).map_err(|e| at(e.into()))?;
         outputs.extend(b.outputs);
         limits.resize(outputs.len(), o.limit);
     }

@@ -133,25 +133,25 @@ pub fn long_term_stage(
 ) -> Result<LongTermResult, ProjectError> {
     let head = format!("{}: [[long_term]] \"{}\"", project.at(spec.loc), spec.name);
     let CaseKind::Sea { duration_h: _, .. } = &case.kind else {
-        return Err(ProjectError::Input(format!("{head}: case \"{}\" is not a sea case", case.name)));
+        return Err(ProjectError::project_file(format!("{head}: case \"{}\" is not a sea case", case.name)));
     };
     let (path, text) = scatter;
-    let diagram = ScatterDiagram::parse(&path.display().to_string(), text)
-        .map_err(|e| ProjectError::Input(e.to_string()))?;
+    let diagram =
+        ScatterDiagram::parse(&path.display().to_string(), text).map_err(ProjectError::excitation)?;
     let mut warnings = spec.warnings.clone();
     let cells = CellSet::from_scatter(&diagram, &spec.headings)
-        .map_err(|e| ProjectError::Input(format!("{head}: {e}")))?;
+        .map_err(|e| ProjectError::excitation(e).within(head.clone()))?;
     if cells.len() > LONG_TERM_MAX_CELLS {
-        return Err(ProjectError::Input(format!(
+        return Err(ProjectError::excitation(format!(
             "{head}: {} cells (headings × Hs × Tp), more than {LONG_TERM_MAX_CELLS}",
             cells.len()
         )));
     }
     warnings.extend(cells.warnings.iter().map(|w| format!("warning: [[long_term]] \"{}\": {w}", spec.name)));
 
-    let at = |i: usize, e: String| {
+    let at = |i: usize| {
         let c = &cells.cells[i];
-        format!("{head}: sea state Hs = {} m, Tp = {} s, heading = {}°: {e}", c.hs_m, c.tp_s, c.heading_deg)
+        format!("{head}: sea state Hs = {} m, Tp = {} s, heading = {}°", c.hs_m, c.tp_s, c.heading_deg)
     };
     let run_cells: Vec<usize> = (0..cells.len()).filter(|&i| cells.cells[i].probability > 0.0).collect();
     let states: Vec<CaseSpec> = run_cells
@@ -180,7 +180,7 @@ pub fn long_term_stage(
         }
         out
     };
-    let wrap = |n: usize, e: ProjectError| e.reworded(at(run_cells[n], e.to_string()));
+    let wrap = |n: usize, e: ProjectError| e.within(at(run_cells[n]));
     let run = super::seastate::evaluate(
         project,
         case,
@@ -245,7 +245,7 @@ pub fn long_term_stage(
         ..LongTermOptions::default()
     };
     let report = evaluate_set(&spec.name, &cells, &inputs, &lt)
-        .map_err(|e| ProjectError::Analysis(format!("{head}: {e}")))?;
+        .map_err(|e| ProjectError::analysis(e).within(head.clone()))?;
     warnings.extend(report.outputs.iter().filter(|o| o.exceedance.is_empty()).map(|o| {
         format!(
             "warning: [[long_term]] \"{}\": output \"{}\" does not move in any sea state (every spectral moment is zero): its return values are its mean, its fatigue damage 0",
@@ -316,7 +316,7 @@ pub(super) fn long_term_sets(
     let (mut computed, mut seconds) = (0, 0.0);
     for spec in project.long_terms.iter().filter(|s| case.is_none_or(|c| c == s.case)) {
         let Some(sea_case) = project.cases.iter().find(|c| c.name == spec.case) else {
-            return Err(ProjectError::Input(format!(
+            return Err(ProjectError::project_file(format!(
                 "{}: [[long_term]] \"{}\": no case \"{}\"",
                 project.at(spec.loc),
                 spec.name,
@@ -326,7 +326,7 @@ pub(super) fn long_term_sets(
         };
         let files = case_files(sea_case)?;
         let scatter_text = std::fs::read_to_string(&spec.scatter)
-            .map_err(|e| ProjectError::Input(format!("{}: cannot read: {e}", spec.scatter.display())))?;
+            .map_err(|e| ProjectError::io(&spec.scatter, "cannot read", e))?;
         let spec_bytes = serde_json::to_vec(spec).unwrap_or_default();
         let case_bytes = serde_json::to_vec(&sea_case.kind).unwrap_or_default();
         let spec_warnings = spec.warnings.join("\n");

@@ -176,7 +176,7 @@ impl Pipeline {
             None => Ok(project.cases.iter().collect()),
             Some(name) => match project.cases.iter().find(|c| c.name == name) {
                 Some(c) => Ok(vec![c]),
-                None => Err(ProjectError::Input(format!(
+                None => Err(ProjectError::project_file(format!(
                     "no case named \"{name}\" in {} (cases: {})",
                     project.file.display(),
                     project.cases.iter().map(|c| format!("\"{}\"", c.name)).collect::<Vec<_>>().join(", ")
@@ -198,7 +198,7 @@ impl Pipeline {
             let quality: Vec<crate::model::Diagnostic> =
                 (0..model.elements.len()).flat_map(|e| crate::element::element_warnings(&model, e)).collect();
             if let Some(error) = quality.iter().find(|d| d.severity == crate::model::Severity::Error) {
-                return Err(ProjectError::Input(error.to_string()));
+                return Err(crate::model::ModelError(error.clone()).into());
             }
             warnings.extend(quality.iter().map(ToString::to_string));
             warnings.extend(crate::element::model_warnings(&model).iter().map(ToString::to_string));
@@ -213,7 +213,7 @@ impl Pipeline {
         for spec in &project.sweeps {
             if let super::file::SweepGrid::Scatter { file } = &spec.grid {
                 crate::excitation::sea_state::ScatterDiagram::parse(&show(file), &read(file)?)
-                    .map_err(|e| ProjectError::Input(e.to_string()))?;
+                    .map_err(ProjectError::excitation)?;
             }
         }
         for spec in &project.long_terms {
@@ -221,7 +221,7 @@ impl Pipeline {
                 &show(&spec.scatter),
                 &read(&spec.scatter)?,
             )
-            .map_err(|e| ProjectError::Input(e.to_string()))?;
+            .map_err(ProjectError::excitation)?;
             warnings.extend(spec.warnings.iter().cloned());
             // the same words as the run's (`CellSet::from_scatter` carries them there)
             warnings.extend(d.normalised.map(|m| format!("warning: [[long_term]] \"{}\": {m}", spec.name)));
@@ -315,7 +315,7 @@ impl Pipeline {
         self.run_cancellable(project, case, &Cancel::never()).map_err(|s| match s {
             RunStop::Failed(e) => e,
             // `Cancel::never` cannot fire; kept total rather than panicking.
-            RunStop::Cancelled => ProjectError::Analysis("run cancelled".into()),
+            RunStop::Cancelled => ProjectError::Cancelled,
         })
     }
 
@@ -424,7 +424,7 @@ impl Pipeline {
                 self.response
                     .get(k)
                     .map(Arc::clone)
-                    .ok_or_else(|| ProjectError::Analysis("response missing from the cache".into()))
+                    .ok_or_else(|| ProjectError::analysis("response missing from the cache"))
             })
             .collect::<Result<_, _>>()?;
         // Sweeps over the run's cases: keyed by the basis, the sweep, the swept case's spec and
@@ -434,7 +434,7 @@ impl Pipeline {
         let mut sweep_keys = Vec::new();
         for spec in project.sweeps.iter().filter(|s| case.is_none_or(|c| c == s.case)) {
             let Some(swept) = project.cases.iter().find(|c| c.name == spec.case) else {
-                return Err(ProjectError::Input(format!(
+                return Err(ProjectError::project_file(format!(
                     "{}: [[sweep]] \"{}\": no case \"{}\"",
                     project.at(spec.loc),
                     spec.name,

@@ -35,12 +35,12 @@
 
 use rayon::prelude::*;
 
-use super::ProjectError;
 use super::file::{CaseKind, CaseSpec, Project};
 use super::stage::excitation::{
     case_vessel, sea_kernel_on, sea_request, sea_spectrum, vessel_warnings, wave_fraction_warning,
 };
 use super::stage::response::clamp_warnings;
+use super::{ExcitationFault, ProjectError};
 use crate::excitation::base::G;
 use crate::excitation::deck::{
     DeckKernel, DeckOptions, DeckRequest, DepositTerm, support_variance, table_from_terms, wave_range,
@@ -158,8 +158,8 @@ pub fn evaluate(
     want: Want<'_>,
     at: &(dyn Fn(usize, ProjectError) -> ProjectError + Sync),
 ) -> Result<SeaStateRun, ProjectError> {
-    let case_err = |c: &CaseSpec, e: &dyn std::fmt::Display| {
-        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(c.loc), c.name))
+    let case_err = |c: &CaseSpec, e: ExcitationFault| {
+        ProjectError::excitation(e).within(format!("{}: [[case]] \"{}\"", project.at(c.loc), c.name))
     };
     let vessel = case_vessel(project, case, files)?;
     let defaults = DeckOptions::default();
@@ -168,12 +168,12 @@ pub fn evaluate(
         .enumerate()
         .map(|(i, c)| {
             let CaseKind::Sea { sea, .. } = &c.kind else {
-                return Err(at(i, ProjectError::Input("not a sea case".into())));
+                return Err(at(i, ProjectError::excitation("not a sea case")));
             };
-            let spectrum = sea_spectrum(sea).map_err(|e| at(i, case_err(c, &e)))?;
-            let request =
-                sea_request(c).ok_or_else(|| at(i, ProjectError::Input("not a sea case".into())))?;
-            let range = wave_range(&spectrum, &vessel, &defaults).map_err(|e| at(i, case_err(c, &e)))?;
+            let spectrum = sea_spectrum(sea).map_err(|e| at(i, case_err(c, e.into())))?;
+            let request = sea_request(c).ok_or_else(|| at(i, ProjectError::excitation("not a sea case")))?;
+            let range =
+                wave_range(&spectrum, &vessel, &defaults).map_err(|e| at(i, case_err(c, e.into())))?;
             Ok(Prepared { case: c.clone(), spectrum, request, range })
         })
         .collect::<Result<Vec<_>, ProjectError>>()?;
@@ -227,7 +227,7 @@ pub fn evaluate(
             let values = masked(&first.spectrum, first.range, &kernel.omega);
             let deck = table_from_terms(&terms, &values, h, n, mean_exc);
             let analysis = |e: crate::response::ResponseError| {
-                at(m[0], ProjectError::Analysis(format!("case \"{}\": {e}", first.case.name)))
+                at(m[0], ProjectError::analysis(e).within(format!("case \"{}\"", first.case.name)))
             };
             let (grid, _) = integration_grid(basis, &deck, xi, &grid_options).map_err(analysis)?;
             let weights = MomentWeights::new(
@@ -259,11 +259,11 @@ pub fn evaluate(
             // integrates that range; below 0.3 ωp the density underflows to subnormals).
             let s = masked(&p.spectrum, p.range, &hd.kernels[0].0.omega);
             let analysis = |e: crate::response::ResponseError| {
-                at(i, ProjectError::Analysis(format!("case \"{}\": {e}", p.case.name)))
+                at(i, ProjectError::analysis(e).within(format!("case \"{}\"", p.case.name)))
             };
             let moments = hd.weights.moments(&s).map_err(analysis)?;
             let CaseKind::Sea { sea, .. } = &p.case.kind else {
-                return Err(at(i, ProjectError::Input("not a sea case".into())));
+                return Err(at(i, ProjectError::excitation("not a sea case")));
             };
             let mut warnings = vessel_warnings(&vessel, &p.request, sea.tp);
             // The wave variance inside the RAO range, as a case computes it: all of it when

@@ -180,7 +180,7 @@ pub fn sweep_stage(
 ) -> Result<SweepResult, ProjectError> {
     let head = format!("{}: [[sweep]] \"{}\"", project.at(spec.loc), spec.name);
     let CaseKind::Sea { sea, heading_deg, .. } = &case.kind else {
-        return Err(ProjectError::Input(format!("{head}: case \"{}\" is not a sea case", case.name)));
+        return Err(ProjectError::project_file(format!("{head}: case \"{}\" is not a sea case", case.name)));
     };
     // (rows, columns, probability, design point, kind)
     let (rows, columns, probability, design, kind) = match &spec.grid {
@@ -200,10 +200,10 @@ pub fn sweep_stage(
         ),
         SweepGrid::Scatter { .. } => {
             let (path, text) = scatter.ok_or_else(|| {
-                ProjectError::Input(format!("{head}: the scatter-diagram file was not read"))
+                ProjectError::excitation(format!("{head}: the scatter-diagram file was not read"))
             })?;
-            let d = ScatterDiagram::parse(&path.display().to_string(), text)
-                .map_err(|e| ProjectError::Input(e.to_string()))?;
+            let d =
+                ScatterDiagram::parse(&path.display().to_string(), text).map_err(ProjectError::excitation)?;
             (
                 SweepAxis { name: "hs_m", values: d.hs_m.clone() },
                 SweepAxis { name: "tp_s", values: d.tp_s.clone() },
@@ -225,11 +225,10 @@ pub fn sweep_stage(
     };
     let at = |n: usize, e: ProjectError| {
         let (i, j) = cells[n];
-        let msg = format!(
-            "{head}: sea state {} = {}, {} = {}: {e}",
+        e.within(format!(
+            "{head}: sea state {} = {}, {} = {}",
             rows.name, rows.values[i], columns.name, columns.values[j]
-        );
-        e.reworded(msg)
+        ))
     };
     let states: Vec<CaseSpec> = cells.iter().map(|&(i, j)| point_case(i, j)).collect();
     // The grid-convergence check runs at the sweep's corner sea states only (see the module

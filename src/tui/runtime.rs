@@ -217,10 +217,21 @@ fn run_effects(
     true
 }
 
+/// What stops the workbench.
+#[derive(Debug, thiserror::Error)]
+pub enum TuiError {
+    /// The user's key file is refused (`keys.toml: …`, file:line:col where known).
+    #[error("{0}")]
+    Keys(String),
+    /// The terminal could not be set up, drawn to or restored.
+    #[error(transparent)]
+    Terminal(#[from] std::io::Error),
+}
+
 /// Runs the workbench until the user quits.
-pub fn run(opts: &Options) -> anyhow::Result<()> {
+pub fn run(opts: &Options) -> Result<(), TuiError> {
     let dirs = discover(&opts.dir);
-    let keymap = user_keys(opts).map_err(|e| anyhow::anyhow!(e))?;
+    let keymap = user_keys(opts).map_err(TuiError::Keys)?;
     let log =
         Logger::open(&opts.log_file.clone().unwrap_or_else(|| opts.dir.join(".deckspec/workbench.log")));
     log.line("start", "workbench", &format!("{} project(s) in {}", dirs.len(), opts.dir.display()));

@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use deckspec::input::modal::NodeSelection;
+use deckspec::project::Pipeline;
 use deckspec::project::result::{ModesSource, RunResult};
-use deckspec::project::{Pipeline, ProjectError};
 
 fn sample(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("projects").join(name)
@@ -321,10 +321,10 @@ fn error_of(model: &str, basis: Option<&str>) -> String {
     std::fs::write(tmp.path().join("project.toml"), text).expect("write");
     let shown = tmp.path().display().to_string();
     let msg = match deckspec::project::load(tmp.path()) {
-        Err(ProjectError::Input(m)) => m,
+        Err(e) if e.exit_code() == 2 => e.to_string(),
         Err(e) => panic!("expected an input error, got {e:?}"),
         Ok(p) => match Pipeline::new().run(&p, None) {
-            Err(ProjectError::Input(m)) => m,
+            Err(e) if e.exit_code() == 2 => e.to_string(),
             other => panic!("expected an input error, got {other:?}"),
         },
     };
@@ -394,7 +394,7 @@ fn output_error(outputs: &str) -> String {
     std::fs::write(tmp.path().join("project.toml"), text).expect("write");
     let p = deckspec::project::load(tmp.path()).expect("loads");
     let msg = match Pipeline::new().run(&p, None) {
-        Err(ProjectError::Input(m)) => m,
+        Err(e) if e.exit_code() == 2 => e.to_string(),
         other => panic!("expected an input error, got {other:?}"),
     };
     msg.replace(&tmp.path().display().to_string(), "D")
@@ -494,7 +494,7 @@ fn an_f06_without_participation_factors_is_refused() {
     let tmp = f06_project("");
     let p = deckspec::project::load(tmp.path()).expect("loads");
     let msg = match Pipeline::new().run(&p, None) {
-        Err(ProjectError::Input(m)) => m.replace(&tmp.path().display().to_string(), "D"),
+        Err(e) if e.exit_code() == 2 => e.to_string().replace(&tmp.path().display().to_string(), "D"),
         other => panic!("expected an input error, got {other:?}"),
     };
     assert_eq!(

@@ -5,8 +5,6 @@
 
 use std::path::Path;
 
-use deckspec::project::ProjectError;
-
 use crate::common::tutorial_copy;
 
 /// The error of the tutorial's `project.toml` with `from` replaced by `to`, the file's path
@@ -17,7 +15,7 @@ fn err(dir: &Path, from: &str, to: &str) -> String {
     assert!(text.contains(from), "{from:?} not in project.toml");
     let bad = text.replacen(from, to, 1);
     match deckspec::project::file::parse(dir, &file, &bad) {
-        Err(ProjectError::Input(m)) => m.replace(&file.display().to_string(), "P"),
+        Err(e) if e.exit_code() == 2 => e.to_string().replace(&file.display().to_string(), "P"),
         other => panic!("expected an input error, got {other:?}"),
     }
 }
@@ -123,7 +121,7 @@ fn a_folder_or_a_device_named_as_a_file_is_called_what_it_is() {
         let end = start + text[start..].find('\n').expect("eol");
         let bad = format!("{}vessel = \"{to}\"{}", &text[..start], &text[end..]);
         match deckspec::project::file::parse(&dir, &file, &bad) {
-            Err(ProjectError::Input(m)) => m.replace(&file.display().to_string(), "P"),
+            Err(e) if e.exit_code() == 2 => e.to_string().replace(&file.display().to_string(), "P"),
             other => panic!("expected an input error, got {other:?}"),
         }
     };

@@ -226,7 +226,7 @@ fn project_file_errors_name_line_and_column() {
         assert!(text.contains(from));
         let bad = text.replacen(from, to, 1);
         match deckspec::project::file::parse(&dir, &dir.join("project.toml"), &bad) {
-            Err(ProjectError::Input(m)) => m.replace(&shown, "P"),
+            Err(e) if e.exit_code() == 2 => e.to_string().replace(&shown, "P"),
             other => panic!("expected an input error, got {other:?}"),
         }
     };
@@ -450,7 +450,8 @@ fn check_reports_mesh_quality_and_stops_at_a_quality_error() {
         "{}:{line}:1: element 901: aspect ratio 2000.0 exceeds the error limit 1000",
         dir.join("mast.inp").display()
     );
-    assert_eq!(err, ProjectError::Input(want));
+    assert!(matches!(err, ProjectError::Model { .. }), "{err:?}");
+    assert_eq!(err.to_string(), want);
     // A 6 m × 1 m quad only warns; the summary names it.
     let (_tmp, dir) = tutorial_copy();
     let line = add_shell(&dir, 11.0);

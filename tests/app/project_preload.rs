@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use deckspec::model::LoadCase;
 use deckspec::modes::{ModalOptions, analyse, analyse_prestressed};
 use deckspec::project::result::ModesSource;
-use deckspec::project::{Pipeline, ProjectError, StageCounters, load};
+use deckspec::project::{Pipeline, StageCounters, load};
 
 use crate::common::tutorial_copy;
 
@@ -214,7 +214,7 @@ fn bad_preloads_are_refused_at_line_and_column() {
         let (_tmp, dir) = hang_project(preload);
         let shown = dir.join("project.toml").display().to_string();
         match load(&dir) {
-            Err(ProjectError::Input(m)) => m.replace(&shown, "P"),
+            Err(e) if e.exit_code() == 2 => e.to_string().replace(&shown, "P"),
             other => panic!("expected an input error for {preload:?}, got {other:?}"),
         }
     };

@@ -84,6 +84,17 @@ impl std::fmt::Display for ReadError {
     }
 }
 
+impl ReadError {
+    /// As an operating-system error, its text unchanged (a file that is no regular file is
+    /// `InvalidInput`).
+    pub fn into_io(self) -> std::io::Error {
+        match self {
+            Self::Io(e) => e,
+            Self::NotRegular(_) => std::io::Error::new(std::io::ErrorKind::InvalidInput, self.to_string()),
+        }
+    }
+}
+
 /// What a file that is not a regular one is, for messages.
 fn kind_of(meta: &std::fs::Metadata) -> &'static str {
     let t = meta.file_type();

@@ -163,7 +163,7 @@ pub fn parse_basis_str(text: &str, file: &str) -> Result<ImportedModes, ModelErr
     }
     let parsed: BasisFile =
         serde_json::from_str(text).map_err(|e| at(file, e.line(), e.column(), e.to_string()))?;
-    let units = parsed.units.resolve().map_err(|m| at(file, line_of(text, "\"units\""), 1, m))?;
+    let units = parsed.units.resolve().map_err(|m| at(file, line_of(text, "\"units\""), 1, m.to_string()))?;
     convert(parsed, units, text, file)?.finish()
 }
 

@@ -54,14 +54,14 @@ impl Units {
     }
 
     /// The system of a length and a mass unit by name.
-    pub fn from_names(length: &str, mass: &str) -> Result<Units, String> {
+    pub fn from_names(length: &str, mass: &str) -> Result<Units, UnitsError> {
         let l = match length {
             "m" => 1.0,
             "mm" => 1e-3,
             "cm" => 1e-2,
             "in" => 0.0254,
             "ft" => 0.3048,
-            other => return Err(format!("unknown length unit \"{other}\" (m, mm, cm, in, ft)")),
+            other => return Err(UnitsError::Length(other.to_string())),
         };
         let m = match mass {
             "kg" => 1.0,
@@ -70,7 +70,7 @@ impl Units {
             "lbm" => 0.453_592_37,
             "slug" => 14.593_902_937_206_364,
             "lbf.s2/in" => 4.448_221_615_260_5 / 0.0254,
-            other => return Err(format!("unknown mass unit \"{other}\" (kg, t, g, lbm, slug, lbf.s2/in)")),
+            other => return Err(UnitsError::Mass(other.to_string())),
         };
         Ok(Units { length: l, mass: m, name: "declared" })
     }
@@ -109,6 +109,19 @@ impl Units {
     }
 }
 
+/// A unit system deckspec does not know (the name as given).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum UnitsError {
+    #[error("unknown unit system \"{0}\" (SI, mm-t-s, in-lbf-s, or {{ length, mass, time }})")]
+    System(String),
+    #[error("time unit \"{0}\": only seconds (\"s\") are supported")]
+    Time(String),
+    #[error("unknown length unit \"{0}\" (m, mm, cm, in, ft)")]
+    Length(String),
+    #[error("unknown mass unit \"{0}\" (kg, t, g, lbm, slug, lbf.s2/in)")]
+    Mass(String),
+}
+
 /// The `units` of a `deckspec.basis/1` file: a preset name or `{ length, mass, time }`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
@@ -128,14 +141,12 @@ pub struct DeclaredUnits {
 
 impl UnitsSpec {
     /// The conversion factors, or what is wrong with the declaration.
-    pub fn resolve(&self) -> Result<Units, String> {
+    pub fn resolve(&self) -> Result<Units, UnitsError> {
         match self {
-            UnitsSpec::Preset(p) => Units::preset(p).ok_or_else(|| {
-                format!("unknown unit system \"{p}\" (SI, mm-t-s, in-lbf-s, or {{ length, mass, time }})")
-            }),
+            UnitsSpec::Preset(p) => Units::preset(p).ok_or_else(|| UnitsError::System(p.clone())),
             UnitsSpec::Declared(d) => {
                 if d.time != "s" {
-                    return Err(format!("time unit \"{}\": only seconds (\"s\") are supported", d.time));
+                    return Err(UnitsError::Time(d.time.clone()));
                 }
                 Units::from_names(&d.length, &d.mass)
             }

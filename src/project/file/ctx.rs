@@ -96,7 +96,7 @@ impl Ctx<'_> {
         message: impl std::fmt::Display,
     ) -> ProjectError {
         let l = loc_of(self.text, span.start);
-        ProjectError::Input(format!("{}:{}:{}: {message}", self.file.display(), l.line, l.col))
+        ProjectError::project_file(format!("{}:{}:{}: {message}", self.file.display(), l.line, l.col))
     }
 
     pub(in crate::project) fn loc(&self, span: &Range<usize>) -> Loc {
@@ -138,20 +138,37 @@ impl Ctx<'_> {
 /// end of a sentence `file "x" …`: "not found", "is a folder, not a file", "is not a regular
 /// file (a character device)", "cannot be examined (…)". A device, FIFO or socket is refused
 /// here: reading `/dev/zero` would never end, a FIFO would block the run.
-pub fn regular_file(path: &Path) -> Result<(), String> {
+pub fn regular_file(path: &Path) -> Result<(), NotRegular> {
     match std::fs::metadata(path) {
         Ok(m) if m.is_file() => Ok(()),
-        Ok(m) if m.is_dir() => Err("is a folder, not a file".into()),
-        Ok(m) => Err(format!("is not a regular file ({})", file_kind(m.file_type()))),
+        Ok(m) if m.is_dir() => Err(NotRegular::Folder),
+        Ok(m) => Err(NotRegular::Special(file_kind(m.file_type()))),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             if std::fs::symlink_metadata(path).is_ok() {
-                Err("not found (a symbolic link to a missing file)".into())
+                Err(NotRegular::DanglingLink)
             } else {
-                Err("not found".into())
+                Err(NotRegular::NotFound)
             }
         }
-        Err(e) => Err(format!("cannot be examined ({e})")),
+        Err(e) => Err(NotRegular::Unexaminable { kind: e.kind(), message: e.to_string() }),
     }
+}
+
+/// Why a path is not a regular file deckspec reads, as the end of a sentence `file "x" …`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum NotRegular {
+    #[error("is a folder, not a file")]
+    Folder,
+    /// A device, FIFO or socket (what it is, in words).
+    #[error("is not a regular file ({0})")]
+    Special(&'static str),
+    #[error("not found (a symbolic link to a missing file)")]
+    DanglingLink,
+    #[error("not found")]
+    NotFound,
+    /// `metadata` failed otherwise (the operating system's kind and text).
+    #[error("cannot be examined ({message})")]
+    Unexaminable { kind: std::io::ErrorKind, message: String },
 }
 
 /// What a non-regular file is, in words.

@@ -103,8 +103,7 @@ struct RawOptions {
 /// Reads and validates `<dir>/project.toml`.
 pub fn load(dir: &Path) -> Result<Project, ProjectError> {
     let file = dir.join("project.toml");
-    let text = std::fs::read_to_string(&file)
-        .map_err(|e| ProjectError::Input(format!("{}: cannot read: {e}", file.display())))?;
+    let text = std::fs::read_to_string(&file).map_err(|e| ProjectError::io(&file, "cannot read", e))?;
     parse(dir, &file, &text)
 }
 
@@ -114,13 +113,14 @@ pub fn parse(dir: &Path, file: &Path, text: &str) -> Result<Project, ProjectErro
         let span = e.span().unwrap_or(0..0);
         let l = loc_of(text, span.start);
         let table = table_at(text, span.start);
-        ProjectError::Input(format!(
-            "{}:{}:{}: {}",
-            file.display(),
-            l.line,
-            l.col,
-            rewrite_message(e.message(), &table)
-        ))
+        ProjectError::Syntax(Box::new(crate::project::error::SyntaxError {
+            context: crate::project::Context::none(),
+            file: file.to_path_buf(),
+            line: l.line,
+            col: l.col,
+            message: rewrite_message(e.message(), &table),
+            source: e,
+        }))
     })?;
     let cx = Ctx { file, text, dir };
 
@@ -175,7 +175,7 @@ pub fn parse(dir: &Path, file: &Path, text: &str) -> Result<Project, ProjectErro
     }
 
     if raw.cases.is_empty() {
-        return Err(ProjectError::Input(format!(
+        return Err(ProjectError::project_file(format!(
             "{}: no [[case]]: give at least one excitation case",
             file.display()
         )));
@@ -189,7 +189,7 @@ pub fn parse(dir: &Path, file: &Path, text: &str) -> Result<Project, ProjectErro
         cases.push(case);
     }
     if raw.outputs.is_empty() {
-        return Err(ProjectError::Input(format!(
+        return Err(ProjectError::project_file(format!(
             "{}: no [[output]]: name at least one output",
             file.display()
         )));

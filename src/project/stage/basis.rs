@@ -18,7 +18,7 @@ pub fn basis_stage(
     model: &Model,
     analysis: &ModalAnalysis,
 ) -> Result<(ModalBasis, Vec<Option<f64>>), ProjectError> {
-    let input = |e: crate::model::ModelError| ProjectError::Input(e.to_string());
+    let input = |e: crate::model::ModelError| ProjectError::output(e);
     let mut reactions: Option<Vec<OutputCoefficients>> = None;
     let mut outs = Vec::new();
     let mut limits = Vec::new();
@@ -98,7 +98,7 @@ pub fn basis_stage(
                                 crate::assembly::dof_name(d)
                             );
                             let Some(c) = all.iter().find(|c| c.name == want) else {
-                                return Err(ProjectError::Input(format!(
+                                return Err(ProjectError::output(format!(
                                     "{}: [[output]] \"{}\": node {} {} is not a supported DOF (no reaction)",
                                     project.at(o.loc),
                                     o.name,
@@ -117,7 +117,7 @@ pub fn basis_stage(
         }
         limits.resize(outs.len(), o.limit);
     }
-    let basis = analysis.basis(outs).map_err(|e| ProjectError::Analysis(e.to_string()))?;
+    let basis = analysis.basis(outs).map_err(ProjectError::analysis)?;
     Ok((basis, limits))
 }
 
@@ -135,7 +135,7 @@ fn section_force_outputs(
     let mut out = Vec::new();
     for e in elements {
         let all = crate::outputs::element_forces(model, analysis, e).map_err(|err| {
-            ProjectError::Input(format!("{}: [[output]] \"{}\": {err}", project.at(o.loc), o.name))
+            ProjectError::output(err).within(format!("{}: [[output]] \"{}\"", project.at(o.loc), o.name))
         })?;
         let id = model.elements[e].id.0;
         let prefix = if several { format!("{} element {id}", o.name) } else { o.name.clone() };
@@ -143,7 +143,7 @@ fn section_force_outputs(
             // truss: the axial force, constant along the element
             if o.components.contains(&SectionComponent::N) {
                 let mut c = all.into_iter().next().ok_or_else(|| {
-                    ProjectError::Analysis(format!("element {id}: no axial force coefficients"))
+                    ProjectError::analysis(format!("element {id}: no axial force coefficients"))
                 })?;
                 c.name = format!("{prefix} N");
                 out.push(c);
@@ -177,7 +177,7 @@ fn beam_stress_outputs(
     for e in elements {
         let id = model.elements[e].id.0;
         let both = crate::outputs::beam_stresses(model, analysis, e, point).map_err(|err| {
-            ProjectError::Input(format!("{}: [[output]] \"{}\": {err}", project.at(o.loc), o.name))
+            ProjectError::output(err).within(format!("{}: [[output]] \"{}\"", project.at(o.loc), o.name))
         })?;
         let prefix = if several { format!("{} element {id}", o.name) } else { o.name.clone() };
         for &end in &o.ends {
@@ -203,7 +203,7 @@ fn shell_stress_outputs(
     for e in elements {
         let id = model.elements[e].id.0;
         let all = crate::outputs::shell_stresses(model, analysis, e).map_err(|err| {
-            ProjectError::Input(format!("{}: [[output]] \"{}\": {err}", project.at(o.loc), o.name))
+            ProjectError::output(err).within(format!("{}: [[output]] \"{}\"", project.at(o.loc), o.name))
         })?;
         let prefix = if several { format!("{} element {id}", o.name) } else { o.name.clone() };
         let from = format!("element {id} ");

@@ -16,8 +16,8 @@ use crate::excitation::tables::{
     LoadReport, parse_amplitude_spectrum, parse_deck_psd, parse_design_spectrum,
 };
 use crate::excitation::wave::WaveSpectrum;
-use crate::project::ProjectError;
 use crate::project::file::{CaseKind, CaseSpec, Project, SpectrumName, VesselSpec};
+use crate::project::{ExcitationFault, ProjectError};
 
 /// One value per base direction (translations m/s², rotations rad/s²).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -87,10 +87,10 @@ pub(crate) fn show(path: &Path) -> String {
 /// (checked again here: it may have been replaced since the project was loaded).
 pub(crate) fn read(path: &Path) -> Result<String, ProjectError> {
     if let Err(why) = crate::project::file::regular_file(path) {
-        return Err(ProjectError::Input(format!("{}: cannot read: file {why}", path.display())));
+        let why = std::io::Error::new(std::io::ErrorKind::InvalidInput, format!("file {why}"));
+        return Err(ProjectError::io(path, "cannot read", why));
     }
-    std::fs::read_to_string(path)
-        .map_err(|e| ProjectError::Input(format!("{}: cannot read: {e}", path.display())))
+    std::fs::read_to_string(path).map_err(|e| ProjectError::io(path, "cannot read", e))
 }
 
 /// Texts of the files a case refers to (for its hash and its parse).
@@ -127,22 +127,19 @@ pub fn case_vessel(
     case: &CaseSpec,
     files: &[(PathBuf, String)],
 ) -> Result<Vessel, ProjectError> {
-    let case_err = |e: &dyn std::fmt::Display| {
-        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
-    };
-    let CaseKind::Sea { vessel, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
+    let head = format!("{}: [[case]] \"{}\"", project.at(case.loc), case.name);
+    let case_err = |e: ExcitationFault| ProjectError::excitation(e).within(head.clone());
+    let CaseKind::Sea { vessel, .. } = &case.kind else { return Err(case_err("not a sea case".into())) };
     match vessel {
         VesselSpec::Rao(_) => {
-            let (name, t) = files.first().ok_or_else(|| case_err(&"RAO file not read"))?;
-            Ok(Vessel::Table(
-                RaoTable::parse(&show(name), t).map_err(|e| ProjectError::Input(e.to_string()))?,
-            ))
+            let (name, t) = files.first().ok_or_else(|| case_err("RAO file not read".into()))?;
+            Ok(Vessel::Table(RaoTable::parse(&show(name), t).map_err(ProjectError::excitation)?))
         }
         VesselSpec::Parametric(p) => {
             let roll = match (p.gm_m, p.roll_period_s) {
                 (Some(gm), _) => RollSpec::Gm(gm),
                 (None, Some(t)) => RollSpec::PeriodS(t),
-                (None, None) => return Err(case_err(&"vessel: give gm_m or roll_period_s")),
+                (None, None) => return Err(case_err("vessel: give gm_m or roll_period_s".into())),
             };
             let v = ParametricVessel::new(
                 p.length_m,
@@ -152,7 +149,7 @@ pub fn case_vessel(
                 roll,
                 p.roll_damping,
             )
-            .map_err(|e| case_err(&format!("vessel: {e}")))?;
+            .map_err(|e| ProjectError::excitation(e).within("vessel").within(head.clone()))?;
             Ok(Vessel::Parametric(v))
         }
     }
@@ -181,11 +178,11 @@ pub fn sea_kernel(
     vessel: &Vessel,
     request: &DeckRequest,
 ) -> Result<(WeightedKernel, (f64, f64)), ProjectError> {
-    let case_err = |e: &dyn std::fmt::Display| {
-        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    let case_err = |e: ExcitationFault| {
+        ProjectError::excitation(e).within(format!("{}: [[case]] \"{}\"", project.at(case.loc), case.name))
     };
     let options = DeckOptions::default();
-    let range = wave_range(spectrum, vessel, &options).map_err(|e| case_err(&e))?;
+    let range = wave_range(spectrum, vessel, &options).map_err(|e| case_err(e.into()))?;
     let kernel = sea_kernel_on(project, case, vessel, request, range, options.n_wave)?;
     Ok(((kernel, 1.0), range))
 }
@@ -201,17 +198,19 @@ pub fn sea_kernel_on(
     range: (f64, f64),
     n: usize,
 ) -> Result<DeckKernel, ProjectError> {
-    let case_err = |e: &dyn std::fmt::Display| {
-        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    let case_err = |e: ExcitationFault| {
+        ProjectError::excitation(e).within(format!("{}: [[case]] \"{}\"", project.at(case.loc), case.name))
     };
     if !(request.speed_m_s.is_finite() && request.speed_m_s >= 0.0) {
-        return Err(case_err(&format!("ship speed must be finite and ≥ 0 (got {})", request.speed_m_s)));
+        return Err(case_err(
+            format!("ship speed must be finite and ≥ 0 (got {})", request.speed_m_s).into(),
+        ));
     }
     if !request.heading_rad.is_finite() || request.point_m.iter().any(|p| !p.is_finite()) {
-        return Err(case_err(&"heading and deck point must be finite"));
+        return Err(case_err("heading and deck point must be finite".into()));
     }
     DeckKernel::new(vessel, request.heading_rad, request.speed_m_s, request.point_m, range, n)
-        .map_err(|e| case_err(&e))
+        .map_err(|e| case_err(e.into()))
 }
 
 /// A sea state's warnings that do not depend on the response: the parametric vessel's
@@ -249,13 +248,13 @@ pub fn sea_deck_psd(
     kernels: &[(DeckKernel, f64)],
     range: (f64, f64),
 ) -> Result<(DeckPsd, crate::excitation::deck::DeckReport, Vec<String>), ProjectError> {
-    let case_err = |e: &dyn std::fmt::Display| {
-        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    let case_err = |e: ExcitationFault| {
+        ProjectError::excitation(e).within(format!("{}: [[case]] \"{}\"", project.at(case.loc), case.name))
     };
-    let CaseKind::Sea { sea, .. } = &case.kind else { return Err(case_err(&"not a sea case")) };
+    let CaseKind::Sea { sea, .. } = &case.kind else { return Err(case_err("not a sea case".into())) };
     let mut warnings = vessel_warnings(vessel, request, sea.tp);
     let (psd, report) = deck_psd_from_kernels(spectrum, kernels, range, request, &DeckOptions::default())
-        .map_err(|e| case_err(&e))?;
+        .map_err(|e| case_err(e.into()))?;
     warnings.extend(wave_fraction_warning(report.omega_wave_range, report.wave_variance_fraction));
     Ok((psd, report, warnings))
 }
@@ -266,9 +265,9 @@ pub fn excitation_stage(
     case: &CaseSpec,
     files: &[(PathBuf, String)],
 ) -> Result<ExcitationResult, ProjectError> {
-    let input = |e: &dyn std::fmt::Display| ProjectError::Input(e.to_string());
-    let case_err = |e: &dyn std::fmt::Display| {
-        ProjectError::Input(format!("{}: [[case]] \"{}\": {e}", project.at(case.loc), case.name))
+    let input = |e: ExcitationFault| ProjectError::excitation(e);
+    let case_err = |e: ExcitationFault| {
+        ProjectError::excitation(e).within(format!("{}: [[case]] \"{}\"", project.at(case.loc), case.name))
     };
     let text = || files.first().map(|(p, t)| (show(p), t.as_str()));
     let mut warnings = Vec::new();
@@ -287,9 +286,9 @@ pub fn excitation_stage(
         };
     match &case.kind {
         CaseKind::Sea { sea, duration_h, .. } => {
-            let spectrum = sea_spectrum(sea).map_err(|e| case_err(&e))?;
+            let spectrum = sea_spectrum(sea).map_err(|e| case_err(e.into()))?;
             let vessel = case_vessel(project, case, files)?;
-            let request = sea_request(case).ok_or_else(|| case_err(&"not a sea case"))?;
+            let request = sea_request(case).ok_or_else(|| case_err("not a sea case".into()))?;
             let (kernel, range) = sea_kernel(project, case, &spectrum, &vessel, &request)?;
             let (psd, report, w) =
                 sea_deck_psd(project, case, &spectrum, &vessel, &request, &[kernel], range)?;
@@ -310,8 +309,8 @@ pub fn excitation_stage(
             })
         }
         CaseKind::DeckPsd { duration_h, .. } => {
-            let (name, t) = text().ok_or_else(|| case_err(&"deck PSD file not read"))?;
-            let (psd, load) = parse_deck_psd(&name, t).map_err(|e| input(&e))?;
+            let (name, t) = text().ok_or_else(|| case_err("deck PSD file not read".into()))?;
+            let (psd, load) = parse_deck_psd(&name, t).map_err(|e| input(e.into()))?;
             let rms = std::array::from_fn(|k| psd.variance(k).max(0.0).sqrt());
             let range = (psd.omega[0], psd.omega[psd.omega.len() - 1]);
             Ok(ExcitationResult {
@@ -329,8 +328,8 @@ pub fn excitation_stage(
             })
         }
         CaseKind::Amplitude { .. } => {
-            let (name, t) = text().ok_or_else(|| case_err(&"amplitude spectrum not read"))?;
-            let (a, load) = parse_amplitude_spectrum(&name, t).map_err(|e| input(&e))?;
+            let (name, t) = text().ok_or_else(|| case_err("amplitude spectrum not read".into()))?;
+            let (a, load) = parse_amplitude_spectrum(&name, t).map_err(|e| input(e.into()))?;
             let range = (a.omega[0], a.omega[a.omega.len() - 1]);
             let peak = peaks(&a.amplitude);
             Ok(ExcitationResult {
@@ -348,8 +347,8 @@ pub fn excitation_stage(
             })
         }
         CaseKind::Design { .. } => {
-            let (name, t) = text().ok_or_else(|| case_err(&"design spectrum not read"))?;
-            let (d, load) = parse_design_spectrum(&name, t).map_err(|e| input(&e))?;
+            let (name, t) = text().ok_or_else(|| case_err("design spectrum not read".into()))?;
+            let (d, load) = parse_design_spectrum(&name, t).map_err(|e| input(e.into()))?;
             let top = d.sa.iter().flatten().copied().fold(0.0, f64::max);
             let peak = std::array::from_fn(|k| top * d.direction_scale[k]);
             let tp = &d.period_s;

@@ -64,8 +64,8 @@ fn solved_system(
             Ok((state, elems)) => {
                 Ok((elems, std::borrow::Cow::Owned(crate::statics::held_by_tension(model, &state))))
             }
-            Err(crate::statics::StaticsError::Model(e)) => Err(ProjectError::Input(e.to_string())),
-            Err(e) => Err(ProjectError::Analysis(e.to_string())),
+            Err(crate::statics::StaticsError::Model(e)) => Err(e.into()),
+            Err(e) => Err(ProjectError::analysis(e)),
         };
     }
     (0..model.elements.len())
@@ -73,7 +73,7 @@ fn solved_system(
         .map(|e| crate::element::element_matrices_in(model, e, size))
         .collect::<Result<Vec<_>, _>>()
         .map(|elems| (elems, std::borrow::Cow::Borrowed(model)))
-        .map_err(|e| ProjectError::Input(e.to_string()))
+        .map_err(ProjectError::from)
 }
 
 /// Modes stage (solve): the modal analysis of the model with the project's mass, preload and
@@ -109,7 +109,7 @@ pub fn modes_stage(
         eigen::solve_with_progress(system, &opts.eigen, symbolic.as_ref(), &crate::modes::eigen_lines(say))
     };
     let mut analysis = ModalAnalysis::from_elements_with(&model, &elems, &opts, timing, solve)
-        .map_err(|e| ProjectError::Analysis(e.to_string()))?;
+        .map_err(ProjectError::analysis)?;
     // The warnings in the order of `crate::modes::analyse`.
     let mut warnings = model.warnings.clone();
     warnings.extend((0..model.elements.len()).flat_map(|e| crate::element::element_warnings(&model, e)));
@@ -133,22 +133,25 @@ pub fn analysis_from_modes(
     let model = with_mass(project, model)?;
     let t0 = Instant::now();
     let (elems, model) = solved_system(&model)?;
-    let (topology, warnings) =
-        Topology::new(&model, &elems).map_err(|e| ProjectError::Input(e.to_string()))?;
-    let system = topology.assemble_values(&elems).map_err(|e| ProjectError::Input(e.to_string()))?;
-    crate::modes::check_finite(&model, &topology, &system).map_err(|e| ProjectError::Input(e.to_string()))?;
+    let (topology, warnings) = Topology::new(&model, &elems).map_err(ProjectError::from)?;
+    let system = topology.assemble_values(&elems).map_err(ProjectError::from)?;
+    crate::modes::check_finite(&model, &topology, &system).map_err(|e| match e {
+        // the one error it returns: a bad input value that overflowed (exit code 2)
+        crate::modes::AnalysisError::Model(m) => ProjectError::from(m),
+        other => ProjectError::analysis(other),
+    })?;
     let n = system.n();
     if modes.phi.nrows() != n || modes.lambda.len() != modes.phi.ncols() {
-        return Err(ProjectError::Analysis(format!(
+        return Err(ProjectError::analysis(format!(
             "cached modes have {} DOFs, the model {n}: cache entry is stale",
             modes.phi.nrows()
         )));
     }
     let (residual, m_norm, _) = crate::eigen::residuals(&system, &modes.lambda, &modes.phi);
     modes.residual = residual;
-    crate::eigen::check_residuals(&mut modes).map_err(|e| ProjectError::Analysis(e.to_string()))?;
+    crate::eigen::check_residuals(&mut modes).map_err(ProjectError::analysis)?;
     if let Some((j, g)) = m_norm.iter().enumerate().find(|(_, g)| g.is_nan() || (**g - 1.0).abs() > 1e-6) {
-        return Err(ProjectError::Analysis(format!(
+        return Err(ProjectError::analysis(format!(
             "mode {}: φᵀMφ = {g:.6e}, not 1 (not mass-normalised)",
             j + 1
         )));
@@ -157,7 +160,7 @@ pub fn analysis_from_modes(
     let timing = Timing { assemble: t0.elapsed().as_secs_f64(), ..Timing::default() };
     let mut analysis =
         ModalAnalysis::from_modes(&model, topology, system, modes, reference, warnings, timing)
-            .map_err(|e| ProjectError::Analysis(e.to_string()))?;
+            .map_err(ProjectError::analysis)?;
     let mut all = model.warnings.clone();
     all.extend((0..model.elements.len()).flat_map(|e| crate::element::element_warnings(&model, e)));
     all.extend(crate::element::model_warnings(&model));

@@ -27,7 +27,7 @@ pub struct ModelFiles {
 pub fn parse_stage(path: &Path, preread: Preread) -> Parsed {
     let read = crate::input::read_model_with(path, preread);
     Parsed {
-        model: read.model.map_err(|e| ProjectError::Input(e.to_string())),
+        model: read.model.map_err(ProjectError::from),
         files: ModelFiles { files: read.files, unreadable: read.unreadable },
     }
 }
@@ -43,7 +43,7 @@ pub struct Parsed {
 pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, ProjectError> {
     let m = &project.model;
     let Some(base) = model.node_set(&m.base) else {
-        return Err(ProjectError::Input(format!(
+        return Err(ProjectError::project_file(format!(
             "{}: [model] base: node set \"{}\" is not in {} (sets: {})",
             project.at(m.loc),
             m.base,
@@ -53,7 +53,7 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
     };
     let mut warnings = Vec::new();
     if !base.iter().any(|n| model.supports.iter().any(|s| s.node == *n)) {
-        return Err(ProjectError::Input(format!(
+        return Err(ProjectError::project_file(format!(
             "{}: [model] base: no node of set \"{}\" is supported; the base must be fixed to the deck",
             project.at(m.loc),
             m.base
@@ -95,7 +95,7 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
         match &o.target {
             OutputTarget::Node(id) => {
                 if model.node_index(*id).is_none() {
-                    return Err(ProjectError::Input(format!(
+                    return Err(ProjectError::output(format!(
                         "{}: [[output]] \"{}\": node {id} is not in the model",
                         project.at(o.loc),
                         o.name
@@ -104,7 +104,7 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
             }
             OutputTarget::Nset(s) => {
                 if model.node_set(s).is_none_or(|v| v.is_empty()) {
-                    return Err(ProjectError::Input(format!(
+                    return Err(ProjectError::output(format!(
                         "{}: [[output]] \"{}\": node set \"{s}\" is not in the model (or empty)",
                         project.at(o.loc),
                         o.name
@@ -153,8 +153,9 @@ fn checked_output_elements(
     o: &OutputSpec,
     check: impl Fn(&crate::model::Element) -> Result<(), String>,
 ) -> Result<Vec<crate::model::ElemIdx>, ProjectError> {
-    let at =
-        |msg: String| ProjectError::Input(format!("{}: [[output]] \"{}\": {msg}", project.at(o.loc), o.name));
+    let at = |msg: String| {
+        ProjectError::output(msg).within(format!("{}: [[output]] \"{}\"", project.at(o.loc), o.name))
+    };
     let elements = output_elements(model, o).map_err(at)?;
     for &e in &elements {
         check(&model.elements[e]).map_err(at)?;
@@ -203,7 +204,7 @@ pub fn beam_stress_elements(
     let elements = checked_output_elements(project, model, o, |_| Ok(()))?;
     for &e in &elements {
         crate::outputs::beam_stress_section(model, e, point).map_err(|msg| {
-            ProjectError::Input(format!("{}: [[output]] \"{}\": {msg}", project.at(o.loc), o.name))
+            ProjectError::output(msg).within(format!("{}: [[output]] \"{}\"", project.at(o.loc), o.name))
         })?;
     }
     Ok(elements)
@@ -211,7 +212,7 @@ pub fn beam_stress_elements(
 
 pub(super) fn beam_point(project: &Project, o: &OutputSpec) -> Result<[f64; 2], ProjectError> {
     o.point_m.ok_or_else(|| {
-        ProjectError::Input(format!(
+        ProjectError::output(format!(
             "{}: [[output]] \"{}\": beam_stress without a point",
             project.at(o.loc),
             o.name
@@ -246,7 +247,7 @@ pub fn shell_stress_elements(
 pub fn load_case(project: &Project, model: &Model) -> Result<Option<LoadCase>, ProjectError> {
     let Some(p) = &project.model.preload else { return Ok(None) };
     if let Some(own) = &model.preload {
-        return Err(ProjectError::Input(format!(
+        return Err(ProjectError::project_file(format!(
             "{}: [model] preload: {} states its own preload (load case `{}`: a linear *STATIC step followed by \
              *STEP, PERTURBATION); give the loads in one place: remove [model] preload or the deck's static step",
             project.at(p.loc),
@@ -263,7 +264,7 @@ pub fn load_case(project: &Project, model: &Model) -> Result<Option<LoadCase>, P
             PreloadTarget::Node(id) => match model.node_index(*id) {
                 Some(n) => vec![n],
                 None => {
-                    return Err(ProjectError::Input(format!(
+                    return Err(ProjectError::project_file(format!(
                         "{}: [model] preload loads[{i}]: node {id} is not in the model",
                         project.at(l.loc)
                     )));
@@ -272,7 +273,7 @@ pub fn load_case(project: &Project, model: &Model) -> Result<Option<LoadCase>, P
             PreloadTarget::Nset(s) => match model.node_set(s) {
                 Some(v) if !v.is_empty() => v.into_owned(),
                 _ => {
-                    return Err(ProjectError::Input(format!(
+                    return Err(ProjectError::project_file(format!(
                         "{}: [model] preload loads[{i}]: node set \"{s}\" is not in the model (or empty)",
                         project.at(l.loc)
                     )));

@@ -6,8 +6,8 @@ use serde::Serialize;
 use super::excitation::{Excitation, ExcitationResult, ExcitationSummary};
 use crate::excitation::base::DeckPsd;
 use crate::modal::ModalBasis;
-use crate::project::ProjectError;
 use crate::project::file::{CaseSpec, Project};
+use crate::project::{AnalysisFault, ProjectError};
 use crate::response::critical::{self, CriticalInput, CriticalRanking, CriticalValue};
 use crate::response::extremes::MaxOf;
 use crate::response::grid::GridOptions;
@@ -177,7 +177,7 @@ pub fn damping_ratios(project: &Project, basis: &ModalBasis) -> Result<Vec<f64>,
     project
         .damping
         .ratios(&basis.omega)
-        .map_err(|e| ProjectError::Analysis(format!("{}: [damping]: {e}", project.file.display())))
+        .map_err(|e| ProjectError::analysis(e).within(format!("{}: [damping]", project.file.display())))
 }
 
 /// Response stage: the results of one case from the basis, its excitation, the limit of each
@@ -192,7 +192,7 @@ pub fn response_stage(
     xi: &[f64],
 ) -> Result<CaseResult, ProjectError> {
     if xi.len() != basis.len() {
-        return Err(ProjectError::Analysis(format!(
+        return Err(ProjectError::analysis(format!(
             "case \"{}\": {} damping ratios for {} modes",
             case.name,
             xi.len(),
@@ -200,14 +200,14 @@ pub fn response_stage(
         )));
     }
     if !limits.is_empty() && limits.len() != basis.outputs.len() {
-        return Err(ProjectError::Analysis(format!(
+        return Err(ProjectError::analysis(format!(
             "case \"{}\": {} output limits for {} outputs",
             case.name,
             limits.len(),
             basis.outputs.len()
         )));
     }
-    let analysis = |e: &dyn std::fmt::Display| ProjectError::Analysis(format!("case \"{}\": {e}", case.name));
+    let analysis = |e: AnalysisFault| ProjectError::analysis(e).within(format!("case \"{}\"", case.name));
     let modes = basis
         .omega
         .iter()
@@ -221,7 +221,7 @@ pub fn response_stage(
         Excitation::Psd(deck) => {
             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
             let (outs, total, w) = psd_outputs(project, basis, xi, deck, duration_s, PsdPoint::CASE)
-                .map_err(|e| analysis(&e))?;
+                .map_err(|e| analysis(e.into()))?;
             warnings.extend(w);
             (outs, total)
         }
@@ -235,13 +235,13 @@ pub fn response_stage(
                 warnings.extend(rsm::band_warning(basis, a));
             }
             let maxima = rsm::modal_maxima(basis, xi, spectrum, RsmVariant::Peak, coverage)
-                .map_err(|e| analysis(&e))?;
+                .map_err(|e| analysis(e.into()))?;
             let na = || Stat::na(RSM_NO_PSD);
             let rigid = rsm::rigid_term(basis, xi, spectrum);
             let mut outs = Vec::new();
             for o in &basis.outputs {
                 let r = rsm::combine_with_rigid(basis, xi, &maxima, o, DirectionRule::Srss, Some(&rigid))
-                    .map_err(|e| analysis(&e))?;
+                    .map_err(|e| analysis(e.into()))?;
                 for w in r.warnings {
                     let w = format!("{}: {w}", o.name);
                     if !warnings.contains(&w) {
