@@ -11,6 +11,7 @@ mod mode_cache_trust;
 mod model_files;
 mod nastran_project;
 mod project_basis;
+mod project_errors;
 mod project_file_strict;
 mod project_long_term;
 mod project_pipeline;
