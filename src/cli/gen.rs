@@ -49,7 +49,7 @@ pub fn run(args: &GenArgs) -> anyhow::Result<()> {
     if let Some(l) = a.element_length {
         crane.element_length = l;
     }
-    let model = crane.build().map_err(anyhow::Error::msg)?;
+    let model = crane.build()?;
     match &a.output {
         Some(p) => std::fs::write(p, &model.inp).with_context(|| format!("cannot write {}", p.display()))?,
         None => print!("{}", model.inp),

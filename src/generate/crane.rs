@@ -70,10 +70,24 @@ pub use spec::{Crane, CraneModel, Hook, LinkRecord, Luffing, MassAccount};
 
 use builder::Builder;
 
+/// Why a crane cannot be generated.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum CraneError {
+    /// A dimension or mesh parameter is out of range (the sentence names it).
+    #[error("{0}")]
+    Dimensions(String),
+    /// Two links would hold one node (a node may depend on one link only).
+    #[error("crane: node {node} would belong to {first} and to {second}: the mesh is too coarse")]
+    SharedNode { node: usize, first: String, second: String },
+    /// A link's master node depends on another link.
+    #[error("crane: the master node {node} of {link} depends on {on}")]
+    DependentMaster { node: usize, link: String, on: String },
+}
+
 impl Crane {
     /// Generates the model.
-    pub fn build(&self) -> Result<CraneModel, String> {
-        self.validate()?;
+    pub fn build(&self) -> Result<CraneModel, CraneError> {
+        self.validate().map_err(CraneError::Dimensions)?;
         let model = Builder::new(self).run();
         check_links(&model.links)?;
         Ok(model)
@@ -83,7 +97,7 @@ impl Crane {
 /// The reader's rules for links (`assembly::constraints`): a node depends on at most one link,
 /// and a link's master depends on none. Dimensions that crowd the brackets together break
 /// them; say so here rather than in the reader.
-fn check_links(links: &[LinkRecord]) -> Result<(), String> {
+fn check_links(links: &[LinkRecord]) -> Result<(), CraneError> {
     let mut owner: std::collections::HashMap<usize, String> = std::collections::HashMap::new();
     let mut masters = Vec::new();
     for l in links {
@@ -94,15 +108,13 @@ fn check_links(links: &[LinkRecord]) -> Result<(), String> {
         masters.push((name.clone(), master));
         for d in dependents {
             if let Some(other) = owner.insert(d, name.clone()) {
-                return Err(format!(
-                    "crane: node {d} would belong to {other} and to {name}: the mesh is too coarse"
-                ));
+                return Err(CraneError::SharedNode { node: d, first: other, second: name });
             }
         }
     }
     for (name, m) in masters {
         if let Some(other) = owner.get(&m) {
-            return Err(format!("crane: the master node {m} of {name} depends on {other}"));
+            return Err(CraneError::DependentMaster { node: m, link: name, on: other.clone() });
         }
     }
     Ok(())

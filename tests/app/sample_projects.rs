@@ -342,7 +342,7 @@ fn crane_sweeps_cover_the_design_and_short_period_seas() {
 fn a_mesh_too_coarse_for_disjoint_links_is_refused() {
     let coarse = Crane { n_circ: 16, ..Crane::b570() };
     let e = coarse.build().expect_err("the cylinder-base patches overlap");
-    assert!(e.contains("would belong to CYLPATCH2 and to CYLPATCH4"), "{e}");
+    assert!(e.to_string().contains("would belong to CYLPATCH2 and to CYLPATCH4"), "{e}");
     // The cable variant has no cylinders and builds at that density.
     let cables = Crane { n_circ: 16, ..Crane::b577() };
     assert_eq!(cables.build().expect("builds").links.len(), 5);
