@@ -101,3 +101,27 @@ fn a_bad_deck_is_a_model_error_whose_source_is_the_readers_error() {
     assert!(e.to_string().starts_with(&inp.display().to_string()), "{e}");
     assert_eq!(e.exit_code(), 2);
 }
+
+#[test]
+fn a_failing_sea_state_of_a_sweep_keeps_its_cause_under_the_sweeps_prefix() {
+    // Tp = 0.05 s puts the JONSWAP spectrum far above the parametric vessel's RAO range: the
+    // excitation layer refuses that sea state, and the sweep says which one (`within`).
+    let (_tmp, dir) = tutorial_copy();
+    let file = dir.join("project.toml");
+    let text = std::fs::read_to_string(&file).expect("read");
+    let sweep =
+        "\n[[sweep]]\nname = \"Hs x Tp\"\ncase = \"design sea, beam\"\nhs = [5.0]\ntp = [0.05, 9.0]\n";
+    std::fs::write(&file, format!("{text}{sweep}")).expect("write");
+    let project = load(&dir).expect("loads");
+    let e = Pipeline::new().run(&project, None).expect_err("the 0.05 s sea state fails");
+    let ProjectError::Excitation { context, source: ExcitationFault::Excitation(inner) } = &e else {
+        panic!("not an excitation error: {e:?}")
+    };
+    let p = context.prefixes();
+    assert_eq!(p.len(), 2, "{p:?}");
+    assert!(p[0].ends_with(": [[sweep]] \"Hs x Tp\": sea state hs_m = 5, tp_s = 0.05"), "{}", p[0]);
+    assert!(p[1].ends_with(": [[case]] \"design sea, beam\""), "{}", p[1]);
+    assert_eq!(inner.to_string(), "the wave spectrum's range does not overlap the RAO range [0.05, 4] rad/s");
+    assert_eq!(e.to_string(), format!("{}: {}: {inner}", p[0], p[1]));
+    assert_eq!(e.exit_code(), 2);
+}
