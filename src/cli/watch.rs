@@ -205,6 +205,7 @@ pub fn run(args: &WatchArgs) -> ExitCode {
                 last_good = Some(result);
             }
             LiveEvent::Failed { error, .. } => {
+                let error = error.to_string();
                 runs += 1;
                 match args.format {
                     Format::Table => {

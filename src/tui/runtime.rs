@@ -106,6 +106,7 @@ pub fn live_message(dirs: &[PathBuf], ev: LiveEvent<ProjectSnapshot>, log: &Logg
             })
         }
         LiveEvent::Failed { project, error } => {
+            let error = error.to_string();
             log.line("error", &project_name(&project), &error);
             Some(Msg::Project {
                 index: index(&project)?,

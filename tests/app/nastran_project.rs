@@ -132,7 +132,7 @@ fn next_end(rx: &Events) -> Result<Arc<RunResult>, String> {
         let left = WAIT.checked_sub(t0.elapsed()).expect("no Done/Failed within WAIT");
         match rx.recv_timeout(left).expect("an event within WAIT") {
             LiveEvent::Done { result, .. } => return Ok(result),
-            LiveEvent::Failed { error, .. } => return Err(error),
+            LiveEvent::Failed { error, .. } => return Err(error.to_string()),
             LiveEvent::Computing { .. } | LiveEvent::Notice { .. } => {}
         }
     }

@@ -67,7 +67,7 @@ fn next_end(rx: &Events, notices: &mut Vec<String>) -> End {
             LiveEvent::Computing { .. } => {}
             LiveEvent::Notice { message, .. } => notices.push(message),
             LiveEvent::Done { result, .. } => return End::Done(result),
-            LiveEvent::Failed { error, .. } => return End::Failed(error),
+            LiveEvent::Failed { error, .. } => return End::Failed(error.to_string()),
         }
     }
 }
@@ -372,4 +372,25 @@ fn explicit_requests_supersede_and_end_with_one_result() {
     }
     assert_eq!(last.map(|r| xi1(&r)), Some(0.05));
     assert!(!live.request(Path::new("/no/such/project")));
+}
+
+/// A failed live run reports its cause, not only its text: a broken `project.toml` arrives
+/// as the TOML syntax error (exit code 2), with the message a run prints.
+#[test]
+fn a_failed_live_run_carries_the_typed_error() {
+    let (_tmp, dir) = tutorial_first_case();
+    std::fs::write(dir.join("project.toml"), "[model\n").expect("write");
+    let (_live, rx) = start(&dir, opts());
+    let t0 = Instant::now();
+    let error = loop {
+        let left = WAIT.checked_sub(t0.elapsed()).expect("no Failed within WAIT");
+        match rx.recv_timeout(left).expect("an event within WAIT") {
+            LiveEvent::Failed { error, .. } => break error,
+            LiveEvent::Done { .. } => panic!("a broken project.toml ran"),
+            LiveEvent::Computing { .. } | LiveEvent::Notice { .. } => {}
+        }
+    };
+    assert!(matches!(error, deckspec::project::ProjectError::Syntax(_)), "{error:?}");
+    assert_eq!(error.exit_code(), 2);
+    assert_eq!(error, load(&dir).expect_err("broken"));
 }

@@ -14,8 +14,9 @@ pub enum LiveEvent<S> {
     /// stage timings of the run, and the seconds from the run's start (fingerprint, project
     /// load, pipeline and `finish`) to this result.
     Done { project: PathBuf, result: Arc<S>, timings: StageTimings, elapsed_s: f64 },
-    /// A run failed: the message names `file:line:col` where known. Keep the last results.
-    Failed { project: PathBuf, error: String },
+    /// A run failed, by cause (its message names `file:line:col` where known). Keep the last
+    /// results.
+    Failed { project: PathBuf, error: crate::project::ProjectError },
     /// Information: polling fallback, a folder that cannot be watched, … (`project` is
     /// `None` when it concerns the watcher as a whole).
     Notice { project: Option<PathBuf>, message: String },

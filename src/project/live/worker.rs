@@ -188,7 +188,7 @@ pub(crate) fn run_worker<S: Send + Sync + 'static>(
                 }
             }
             Err(RunStop::Cancelled) => continue,
-            Err(RunStop::Failed(e)) => LiveEvent::Failed { project: slot.dir.clone(), error: e.to_string() },
+            Err(RunStop::Failed(e)) => LiveEvent::Failed { project: slot.dir.clone(), error: e },
         };
         if events.send(event).is_err() {
             return;
