@@ -24,7 +24,7 @@ fn main() -> anyhow::Result<()> {
     let mut p = Pipeline::new();
     p.disk_cache = false;
     let run = p.run(&project, None)?;
-    let cx = FigureContext::new(&run, &project);
+    let cx = FigureContext::new(&run);
     let opts = RenderOptions::default();
     export::register_font()?;
 

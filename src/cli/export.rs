@@ -81,7 +81,7 @@ pub fn run(args: &ExportArgs) -> ExitCode {
         eprintln!("error: {}: cannot create: {e}", out.display());
         return ExitCode::from(1);
     }
-    let cx = FigureContext::new(&run, &project);
+    let cx = FigureContext::new(&run);
     let mut list = report::all_figures(&cx, None, args.monte_carlo);
     if args.sweep {
         let maps = report::sweep_figures(&cx);

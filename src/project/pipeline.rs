@@ -28,6 +28,7 @@ use super::sweep::{SweepResult, sweep_stage};
 use crate::modal::ModalBasis;
 use crate::model::Model;
 use crate::modes::ModalAnalysis;
+use crate::response::psd::PsdEngine;
 
 /// Mode-cache files kept per project (the most recent ones).
 pub const CACHE_KEEP: usize = 4;
@@ -47,7 +48,8 @@ pub struct Pipeline {
     /// The `limit` of each output of `basis` (same key).
     limits: Option<(String, Arc<Vec<Option<f64>>>)>,
     excitation: HashMap<String, Arc<ExcitationResult>>,
-    response: HashMap<String, Arc<CaseResult>>,
+    /// Each case's result with the PSD engine it came from (`None`: response-spectrum case).
+    response: HashMap<String, (Arc<CaseResult>, Option<Arc<PsdEngine>>)>,
     sweeps: HashMap<String, Arc<SweepResult>>,
     long_terms: HashMap<String, Arc<LongTermResult>>,
     /// The symbolic factorisation of the last eigen solve, kept for the next solve on the same
@@ -404,7 +406,7 @@ impl Pipeline {
             todo.par_iter()
                 .map(|&i| {
                     response_stage(project, cases[i], &basis, &excitations[i].1, &limits, &xi)
-                        .map(|r| (i, Arc::new(r)))
+                        .map(|r| (i, (Arc::new(r.result), r.engine)))
                 })
                 .collect::<Vec<_>>()
                 .into_iter()
@@ -418,15 +420,17 @@ impl Pipeline {
             self.counters.response += 1;
             self.response.insert(used[i].clone(), r);
         }
-        let results: Vec<Arc<CaseResult>> = used
+        let (results, engines): (Vec<Arc<CaseResult>>, Vec<Option<Arc<PsdEngine>>>) = used
             .iter()
             .map(|k| {
                 self.response
                     .get(k)
-                    .map(Arc::clone)
+                    .map(|(r, e)| (Arc::clone(r), e.clone()))
                     .ok_or_else(|| ProjectError::Analysis("response missing from the cache".into()))
             })
-            .collect::<Result<_, _>>()?;
+            .collect::<Result<Vec<_>, _>>()?
+            .into_iter()
+            .unzip();
         // Sweeps over the run's cases: keyed by the basis, the sweep, the swept case's spec and
         // files, the scatter file, damping and coverage (a damping edit reruns them on the
         // same basis; a sea-state edit of another case does not).
@@ -535,6 +539,7 @@ impl Pipeline {
             sweeps,
             long_term,
             artefacts: Artefacts {
+                engines,
                 xi,
                 model,
                 analysis,

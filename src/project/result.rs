@@ -80,6 +80,11 @@ pub struct Artefacts {
     pub basis: Arc<ModalBasis>,
     /// The excitation of each case of [`RunResult::cases`], in the same order.
     pub excitations: Vec<Arc<ExcitationResult>>,
+    /// The PSD engine of each case of [`RunResult::cases`], in the same order: the one the
+    /// response stage built and reported from (its grid, the project's coverage policy);
+    /// `None` for a response-spectrum case. Figures, the workbench and `deckspec export`
+    /// read these; nothing rebuilds them.
+    pub engines: Vec<Option<Arc<crate::response::psd::PsdEngine>>>,
     /// Damping ratio of each mode of `basis`.
     pub xi: Vec<f64>,
     /// Imported modes (`[model] basis`): the file's modes with its node table (the
@@ -88,7 +93,8 @@ pub struct Artefacts {
 }
 
 /// Two artefact sets are equal when they give the same numbers: same basis, damping and
-/// excitations (the model and assembly are behind the basis).
+/// excitations (the model and assembly are behind the basis; the engines are computed from
+/// these and the coverage policy, and their numbers are in the cases).
 impl PartialEq for Artefacts {
     fn eq(&self, other: &Self) -> bool {
         self.basis == other.basis && self.xi == other.xi && self.excitations == other.excitations

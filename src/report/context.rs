@@ -1,6 +1,5 @@
-//! What every figure builder reads: the run, the coverage policy its response stage used and
-//! the date printed in titles; the lookups of a case, its deck PSD and an output that name
-//! what is missing.
+//! What every figure builder reads: the run and the date printed in titles; the lookups of
+//! a case, its deck PSD, its PSD engine and an output that name what is missing.
 
 use crate::excitation::base::DeckPsd;
 use crate::modal::OutputCoefficients;
@@ -8,25 +7,22 @@ use crate::plot::{Figure, FigureKind, Panel, PlotError};
 use crate::project::RunResult;
 use crate::project::stage::excitation::Excitation;
 use crate::project::stage::response::CaseResult;
-use crate::response::grid::{CoveragePolicy, GridOptions};
-use crate::response::psd::{PsdEngine, PsdOptions};
+use crate::response::psd::PsdEngine;
 use crate::response::{DIRECTIONS, ResponseError};
 
-/// What every builder reads: the run, the coverage policy its response stage used, and the
-/// date printed in titles.
+/// What every builder reads: the run (with the artefacts behind its numbers) and the date
+/// printed in titles.
 #[derive(Debug, Clone)]
 pub struct FigureContext<'a> {
     pub run: &'a RunResult,
-    /// The project's `[options] coverage` (the PSD engine needs it to rebuild curves).
-    pub coverage: CoveragePolicy,
     /// YYYY-MM-DD.
     pub date: String,
 }
 
 impl<'a> FigureContext<'a> {
-    /// A context for `run` of `project`, dated today (UTC).
-    pub fn new(run: &'a RunResult, project: &crate::project::Project) -> Self {
-        Self { run, coverage: project.coverage, date: crate::plot::today_utc() }
+    /// A context for `run`, dated today (UTC).
+    pub fn new(run: &'a RunResult) -> Self {
+        Self { run, date: crate::plot::today_utc() }
     }
 
     pub(super) fn figure(
@@ -78,16 +74,15 @@ impl<'a> FigureContext<'a> {
         })
     }
 
-    /// The PSD engine of the response stage for `deck` (the workbench draws its curves too).
-    pub fn engine(&self, deck: &DeckPsd) -> Result<PsdEngine, PlotError> {
-        // The response stage's grid (same coverage policy); its convergence check is not
-        // repeated here (the run reported it).
-        let opts = PsdOptions {
-            grid: GridOptions { coverage: self.coverage, ..GridOptions::default() },
-            check_convergence: false,
-            ..PsdOptions::default()
-        };
-        PsdEngine::new(&self.run.artefacts.basis, deck, &self.run.artefacts.xi, &opts).map_err(engine_err)
+    /// The PSD engine the response stage built for PSD case `case` and reported its numbers
+    /// from (`Artefacts::engines`: its integration grid, the project's coverage policy; the
+    /// convergence check's refined grid was only compared against). The workbench draws its
+    /// curves from it too.
+    pub fn engine(&self, case: usize) -> Result<&'a PsdEngine, PlotError> {
+        let cr = self.case(case)?;
+        self.run.artefacts.engines.get(case).and_then(Option::as_deref).ok_or_else(|| {
+            PlotError::Invalid(format!("case \"{}\": the run carries no PSD engine for it", cr.name))
+        })
     }
 }
 

@@ -20,10 +20,10 @@ pub fn extremes(
     output: usize,
     monte_carlo: Option<&McOutput>,
 ) -> Result<Figure, PlotError> {
-    let (cr, deck) = cx.psd_case(case, "the extreme-value figure")?;
+    let (cr, _) = cx.psd_case(case, "the extreme-value figure")?;
     let o = cx.output(output)?;
     let rep = &cr.outputs[output];
-    let engine = cx.engine(deck)?;
+    let engine = cx.engine(case)?;
     let st = SpectralStats::from_moments(&engine.moments(o).map_err(engine_err)?);
     let mean = engine.mean(o);
     let duration_s = cx.run.artefacts.excitations[case].summary.duration_h.unwrap_or(0.0) * 3600.0;
@@ -235,7 +235,8 @@ pub fn monte_carlo(
         max_dt_s: 1.0 / (MC_SAMPLES_PER_PERIOD * f_top),
         seed,
         max_of: MaxOf::AbsY,
-        coverage: cx.coverage,
+        // The policy the case's PSD engine (and so its reported σ) used.
+        coverage: cx.engine(case)?.policy,
     };
     crate::response::timedomain::monte_carlo(
         &cx.run.artefacts.basis,

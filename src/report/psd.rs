@@ -115,11 +115,11 @@ type UnitCurves = (&'static str, Vec<(usize, Vec<f64>)>);
 /// Figure 3: response PSDs (log–log, per Hz) of the outputs `outputs` (indices into
 /// `run.artefacts.basis.outputs`), σ and ν₀⁺ in the legend; one panel per unit.
 pub fn response_psd(cx: &FigureContext, case: usize, outputs: &[usize]) -> Result<Figure, PlotError> {
-    let (cr, deck) = cx.psd_case(case, "the response PSD figure")?;
+    let (cr, _) = cx.psd_case(case, "the response PSD figure")?;
     if outputs.is_empty() {
         return Err(PlotError::Invalid("response PSD figure: no output selected".into()));
     }
-    let engine = cx.engine(deck)?;
+    let engine = cx.engine(case)?;
     let f: Vec<f64> = engine.grid.omega.iter().map(|&w| hz(w)).collect();
     let mut groups: Vec<UnitCurves> = Vec::new();
     for &i in outputs {

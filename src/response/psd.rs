@@ -114,6 +114,9 @@ pub struct PsdEngine {
     pub coverage: Vec<ModeCoverage>,
     /// Grid convergence (when asked for).
     pub convergence: Option<ConvergenceReport>,
+    /// The coverage policy the grid was built and the deck PSD sampled with (a time-domain
+    /// check of the same response uses it too).
+    pub policy: CoveragePolicy,
     omega_modes: Vec<f64>,
     participation: Vec<[f64; 6]>,
     mean_exc: [f64; 6],
@@ -348,6 +351,7 @@ impl PsdEngine {
             grid,
             coverage,
             convergence: None,
+            policy,
             omega_modes: basis.omega.clone(),
             participation: basis.participation.clone(),
             mean_exc: deck.mean,

@@ -121,7 +121,7 @@ fn sweep_figure(
 
 /// Exports the current screen's chart, or every report figure; returns the files written.
 pub fn export(src: &ExportSource, choice: &ChartChoice, all: bool) -> Result<Vec<PathBuf>, String> {
-    let cx = FigureContext::new(&src.run, &src.project);
+    let cx = FigureContext::new(&src.run);
     let out = figures_dir(&src.project.dir);
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     let opts = RenderOptions { width: EXPORT_SIZE.0, height: EXPORT_SIZE.1, dpi: 150.0 };

@@ -239,11 +239,7 @@ impl ProjectSnapshot {
     /// came from) supplies the damping text and the editable sea-state values.
     pub fn build(result: &RunResult, project: Option<&Project>) -> Self {
         let a = &result.artefacts;
-        let cx = FigureContext {
-            run: result,
-            coverage: project.map(|p| p.coverage).unwrap_or_default(),
-            date: String::new(),
-        };
+        let cx = FigureContext { run: result, date: String::new() };
         let mut cases = Vec::new();
         for (i, case) in result.cases.iter().enumerate() {
             let spec = project.and_then(|p| p.cases.iter().find(|c| c.name == case.name));
@@ -273,7 +269,7 @@ impl ProjectSnapshot {
             let mut curve = None;
             let mut warnings = case.warnings.clone();
             if let Some(exc) = a.excitations.get(i) {
-                if let Excitation::Psd(deck) = &exc.excitation {
+                if let Excitation::Psd(_) = &exc.excitation {
                     match curves(&cx, i) {
                         Ok(c) => {
                             mode_overlap.clone_from(&c.mode_overlap);
@@ -281,7 +277,7 @@ impl ProjectSnapshot {
                         }
                         Err(e) => warnings.push(format!("workbench: densities not drawn: {e}")),
                     }
-                    match cx.engine(deck) {
+                    match cx.engine(i) {
                         Ok(engine) => {
                             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
                             for (view, o) in outputs.iter_mut().zip(&a.basis.outputs) {
@@ -290,7 +286,7 @@ impl ProjectSnapshot {
                                 }
                                 let max_of = view.report.davenport.max_of;
                                 if let Ok(r) = crate::response::summarize(
-                                    &engine,
+                                    engine,
                                     o,
                                     duration_s,
                                     max_of,

@@ -16,7 +16,6 @@ use deckspec::project::{Pipeline, RunResult};
 use deckspec::report::{self as figures, FigureContext, View};
 
 use crate::common::tutorial_copy;
-use deckspec::response::grid::CoveragePolicy;
 use image::RgbImage;
 
 const DATE: &str = "2026-01-02";
@@ -35,8 +34,7 @@ fn tutorial() -> &'static RunResult {
 }
 
 fn cx() -> FigureContext<'static> {
-    // The tutorial sets `coverage = "zero"`.
-    FigureContext { run: tutorial(), coverage: CoveragePolicy::Zero, date: DATE.into() }
+    FigureContext { run: tutorial(), date: DATE.into() }
 }
 
 fn case_index(name: &str) -> usize {
@@ -358,7 +356,7 @@ fn sweep_maps_draw_the_project_sweeps_cell_for_cell() {
     p.disk_cache = false;
     let run = p.run(&project, None).expect("runs");
     assert_eq!(run.sweeps.len(), 2);
-    let cx = FigureContext { run: &run, coverage: CoveragePolicy::Zero, date: DATE.into() };
+    let cx = FigureContext { run: &run, date: DATE.into() };
     let maps = figures::sweep_figures(&cx);
     let names: Vec<&str> = maps.iter().map(|(n, _)| n.as_str()).collect();
     // Per sweep: the overlap, and the worst E[max] of each output and unit (lamp
@@ -528,7 +526,7 @@ fn export_writes_the_long_term_figures() {
     let mut p = Pipeline::new();
     p.disk_cache = false;
     let run = p.run(&project, None).expect("runs");
-    let cx = FigureContext { run: &run, coverage: CoveragePolicy::Zero, date: DATE.into() };
+    let cx = FigureContext { run: &run, date: DATE.into() };
     let figs = figures::long_term_figures(&cx);
     let lt = &run.long_term[0];
     let tip = lt.report.outputs.iter().position(|o| o.name == "tip uz").expect("tip");

@@ -1009,7 +1009,7 @@ fn model_screen_draws_imported_mode_shapes() {
     for (snap, beams) in [(&nodes_only, 0), (&with_model, 12)] {
         use deckspec::plot::SeriesKind;
         let src = snap.source.as_ref().expect("the run is kept for export");
-        let cx = deckspec::report::FigureContext::new(&src.run, &src.project);
+        let cx = deckspec::report::FigureContext::new(&src.run);
         let f = deckspec::report::mode_shape(&cx, 0, deckspec::report::View::Iso).expect("figure");
         let series = &f.panels[0].series;
         let segments = series.iter().find(|s| s.label == "mode 1 (1.67 Hz)").map(|s| match &s.kind {

@@ -1,6 +1,8 @@
 //! The response stage: PSD or response-spectrum results of every output in one case, their
 //! overlap with the excitation and the critical-outputs ranking.
 
+use std::sync::Arc;
+
 use serde::Serialize;
 
 use super::excitation::{Excitation, ExcitationResult, ExcitationSummary};
@@ -71,6 +73,19 @@ const PSD_NO_RSM: &str = "PSD case: the response-spectrum method needs an amplit
                           Davenport extremes are the results here";
 const RSM_NO_PSD: &str = "response-spectrum case: no PSD, so no σ, ν₀⁺ or Davenport extremes";
 
+/// What the response stage computes for one case: the reported result and, for a PSD case,
+/// the PSD engine its numbers came from (kept in [`crate::project::result::Artefacts`] so
+/// the figures, the workbench and `deckspec export` read that engine instead of building
+/// another).
+#[derive(Debug, Clone)]
+pub struct CaseOutcome {
+    pub result: CaseResult,
+    /// The engine on the response stage's integration grid (`PsdEngine::grid`: the
+    /// project's coverage policy; the convergence check's refined grid is only compared
+    /// against, never reported from); `None` for response-spectrum cases.
+    pub engine: Option<Arc<PsdEngine>>,
+}
+
 /// What a PSD evaluation computes besides σ, ν₀⁺ and the Davenport extremes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct PsdPoint {
@@ -110,7 +125,8 @@ pub fn clamp_warnings(
 }
 
 /// The PSD results of every output of `basis` under the deck PSD `deck`: the output reports,
-/// the structure/excitation overlap and warnings (grid convergence).
+/// the structure/excitation overlap, warnings (grid convergence) and the engine they came
+/// from.
 pub fn psd_outputs(
     project: &Project,
     basis: &ModalBasis,
@@ -118,7 +134,7 @@ pub fn psd_outputs(
     deck: &DeckPsd,
     duration_s: f64,
     what: PsdPoint,
-) -> Result<(Vec<OutputReport>, Stat, Vec<String>), crate::response::ResponseError> {
+) -> Result<(Vec<OutputReport>, Stat, Vec<String>, PsdEngine), crate::response::ResponseError> {
     let mut warnings = Vec::new();
     let opts = PsdOptions {
         grid: GridOptions { coverage: project.coverage, ..GridOptions::default() },
@@ -168,7 +184,7 @@ pub fn psd_outputs(
             overlap_percent: r.overlap_percent,
         });
     }
-    Ok((outs, total, warnings))
+    Ok((outs, total, warnings, engine))
 }
 
 /// The damping ratio of each mode of `basis` under the project's `[damping]` (computed once
@@ -190,7 +206,7 @@ pub fn response_stage(
     exc: &ExcitationResult,
     limits: &[Option<f64>],
     xi: &[f64],
-) -> Result<CaseResult, ProjectError> {
+) -> Result<CaseOutcome, ProjectError> {
     if xi.len() != basis.len() {
         return Err(ProjectError::Analysis(format!(
             "case \"{}\": {} damping ratios for {} modes",
@@ -217,13 +233,13 @@ pub fn response_stage(
         .collect();
     let mut warnings = exc.summary.warnings.clone();
     let coverage = project.coverage;
-    let (outputs, overlap_percent) = match &exc.excitation {
+    let (outputs, overlap_percent, engine) = match &exc.excitation {
         Excitation::Psd(deck) => {
             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
-            let (outs, total, w) = psd_outputs(project, basis, xi, deck, duration_s, PsdPoint::CASE)
+            let (outs, total, w, engine) = psd_outputs(project, basis, xi, deck, duration_s, PsdPoint::CASE)
                 .map_err(|e| analysis(&e))?;
             warnings.extend(w);
-            (outs, total)
+            (outs, total, Some(Arc::new(engine)))
         }
         Excitation::Amplitude(_) | Excitation::Design(_) => {
             let spectrum = match &exc.excitation {
@@ -268,11 +284,11 @@ pub fn response_stage(
                     overlap_percent: Stat::na("response-spectrum case: the overlap needs a PSD"),
                 });
             }
-            (outs, Stat::na("response-spectrum case: the overlap needs a PSD"))
+            (outs, Stat::na("response-spectrum case: the overlap needs a PSD"), None)
         }
     };
     let critical = critical_ranking(&outputs, limits, matches!(exc.excitation, Excitation::Psd(_)));
-    Ok(CaseResult {
+    let result = CaseResult {
         name: case.name.clone(),
         excitation: exc.summary.clone(),
         modes,
@@ -280,7 +296,8 @@ pub fn response_stage(
         outputs,
         critical,
         warnings,
-    })
+    };
+    Ok(CaseOutcome { result, engine })
 }
 
 /// The critical-outputs ranking of a case's outputs (`crate::response::critical`).
