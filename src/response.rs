@@ -161,7 +161,18 @@ pub struct RsmSummary {
     pub abs: f64,
 }
 
-/// Everything reported for one output (the per-output JSON of `deckspec run`).
+/// The response-spectrum figures of one output, or why there are none (a PSD case).
+/// Serialises as `{"srss", "cqc", "abs"}` or `{"not_applicable": "<reason>"}`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum RsmResult {
+    Value(RsmSummary),
+    NotApplicable { not_applicable: String },
+}
+
+/// Everything computed for one output in one case: the result, and (the fields not skipped)
+/// the per-output JSON of `deckspec run`. PSD cases fill σ, ν₀⁺ and the extremes; a
+/// response-spectrum case fills `rsm` and says for the others why not.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OutputResponse {
     /// Output name.
@@ -169,25 +180,46 @@ pub struct OutputResponse {
     /// SI unit of the output.
     pub unit: &'static str,
     /// σ_y (PSD method).
-    pub rms: f64,
+    pub rms: Stat,
     /// E[y] (static response to the mean base acceleration).
-    pub mean: f64,
+    pub mean: Stat,
     /// ν₀⁺ (Hz).
     pub nu0_hz: Stat,
-    /// Rate of peaks (Hz).
+    /// Rate of peaks (Hz). Not in the run's JSON.
+    #[serde(skip)]
     pub peak_rate_hz: Stat,
-    /// Irregularity factor.
+    /// Irregularity factor. Not in the run's JSON.
+    #[serde(skip)]
     pub irregularity: Stat,
-    /// Vanmarcke's δ.
+    /// Vanmarcke's δ. Not in the run's JSON (the workbench shows it).
+    #[serde(skip)]
     pub vanmarcke_delta: Stat,
     /// Davenport extremes over the duration.
     pub davenport: extremes::DavenportResult,
     /// Response-spectrum method, when a spectrum was given.
-    pub rsm: Option<RsmSummary>,
+    pub rsm: RsmResult,
     /// Overlap of the output's white-noise response density with the excitation (%).
     pub overlap_percent: Stat,
-    /// σ_y / σ_y,quasi-static.
+    /// σ_y / σ_y,quasi-static. Not in the run's JSON.
+    #[serde(skip)]
     pub dynamic_amplification: Stat,
+}
+
+impl OutputResponse {
+    /// Vanmarcke's bandwidth-corrected expected maximum in output units: the Davenport
+    /// base (E[y], or |E[y]| for |y|) + σ_y times Vanmarcke's peak factor.
+    pub fn vanmarcke_expected_max(&self) -> Stat {
+        let base = match (self.davenport.max_of, self.mean.value()) {
+            (_, None) => return Stat::na("no mean"),
+            (extremes::MaxOf::Y, Some(m)) => m,
+            (extremes::MaxOf::AbsY, Some(m)) => m.abs(),
+        };
+        match (self.davenport.vanmarcke_peak_factor.value(), self.rms.value()) {
+            (Some(pf), Some(rms)) => Stat::Value(base + rms * pf),
+            (None, _) => self.davenport.vanmarcke_peak_factor.clone(),
+            (Some(_), None) => self.rms.clone(),
+        }
+    }
 }
 
 /// Assembles the per-output report from the PSD engine (RSM and overlap supplied by the caller,
@@ -197,7 +229,7 @@ pub fn summarize(
     output: &crate::modal::OutputCoefficients,
     duration_s: f64,
     max_of: extremes::MaxOf,
-    rsm: Option<RsmSummary>,
+    rsm: RsmResult,
     overlap_percent: Stat,
 ) -> Result<OutputResponse, ResponseError> {
     let m = engine.moments(output)?;
@@ -208,8 +240,8 @@ pub fn summarize(
     Ok(OutputResponse {
         name: output.name.clone(),
         unit: output.quantity.unit(),
-        rms: st.rms,
-        mean,
+        rms: Stat::finite_or(st.rms, "non-finite σ"),
+        mean: Stat::finite_or(mean, "non-finite mean"),
         nu0_hz: st.nu0_hz,
         peak_rate_hz: st.peak_rate_hz,
         irregularity: st.irregularity,

@@ -8,9 +8,10 @@ use std::process::ExitCode;
 
 use deckspec::project::longterm::LongTermResult;
 use deckspec::project::result::RunResult;
-use deckspec::project::stage::response::{CaseResult, RsmReport};
+use deckspec::project::stage::response::CaseResult;
 use deckspec::project::sweep::SweepResult;
 use deckspec::project::{Pipeline, ProjectError};
+use deckspec::response::RsmResult;
 use deckspec::response::critical::CriticalValue;
 use deckspec::response::{DIRECTIONS, Stat};
 
@@ -157,10 +158,10 @@ fn case_table(out: &mut String, c: &CaseResult) {
     );
     for o in &c.outputs {
         let (srss, cqc, abs) = match &o.rsm {
-            RsmReport::Value(r) => {
+            RsmResult::Value(r) => {
                 (format!("{:.4e}", r.srss), format!("{:.4e}", r.cqc), format!("{:.4e}", r.abs))
             }
-            RsmReport::NotApplicable { .. } => ("—".into(), "—".into(), "—".into()),
+            RsmResult::NotApplicable { .. } => ("—".into(), "—".into(), "—".into()),
         };
         let f = |s: &Stat, p: usize| s.value().map_or_else(|| "—".to_string(), |v| format!("{v:.p$}"));
         let _ = writeln!(

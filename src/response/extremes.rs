@@ -169,12 +169,14 @@ pub fn vanmarcke_fractile(n: f64, delta: f64, p: f64) -> Result<f64, String> {
     Ok(0.5 * (a + b))
 }
 
-/// The Davenport extremes reported per output (JSON names fixed by `deckspec run`).
+/// The Davenport extremes of one output (JSON names fixed by `deckspec run`; the fields
+/// skipped are not in its JSON).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DavenportResult {
     /// Which maximum the figures are for.
     pub max_of: MaxOf,
     /// Expected number of crossings n = ν₀⁺T (or 2ν₀⁺T for |y|).
+    #[serde(skip)]
     pub crossings: Stat,
     /// E[r_max] (P 47).
     pub peak_factor: Stat,
@@ -183,9 +185,26 @@ pub struct DavenportResult {
     /// E[y] + σ_y E[r_max] (output units); for |y|: |E[y]| + σ_y E[r_max].
     pub expected_max: Stat,
     /// Most probable maximum (mode of the PDF), output units.
+    #[serde(skip)]
     pub most_probable_max: Stat,
     /// Vanmarcke's bandwidth-corrected E[r_max].
+    #[serde(skip)]
     pub vanmarcke_peak_factor: Stat,
+}
+
+impl DavenportResult {
+    /// Every figure not applicable, for `reason`.
+    pub fn not_applicable(max_of: MaxOf, reason: &str) -> Self {
+        Self {
+            max_of,
+            crossings: Stat::na(reason),
+            peak_factor: Stat::na(reason),
+            peak_factor_std: Stat::na(reason),
+            expected_max: Stat::na(reason),
+            most_probable_max: Stat::na(reason),
+            vanmarcke_peak_factor: Stat::na(reason),
+        }
+    }
 }
 
 /// Davenport extremes of a response with mean `mean`, σ `rms`, ν₀⁺ over `duration_s`, and
@@ -199,15 +218,7 @@ pub fn davenport(
     duration_s: f64,
     max_of: MaxOf,
 ) -> DavenportResult {
-    let na = |r: &str| DavenportResult {
-        max_of,
-        crossings: Stat::na(r),
-        peak_factor: Stat::na(r),
-        peak_factor_std: Stat::na(r),
-        expected_max: Stat::na(r),
-        most_probable_max: Stat::na(r),
-        vanmarcke_peak_factor: Stat::na(r),
-    };
+    let na = |r: &str| DavenportResult::not_applicable(max_of, r);
     if !(duration_s.is_finite() && duration_s > 0.0) {
         return na(&format!("duration {duration_s} s must be finite and > 0"));
     }

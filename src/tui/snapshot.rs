@@ -7,7 +7,6 @@ use std::sync::Arc;
 use crate::project::file::{CaseKind, Project};
 use crate::project::result::RunResult;
 use crate::project::stage::excitation::Excitation;
-use crate::project::stage::response::OutputReport;
 use crate::project::stage::{StageCounters, StageTimings};
 use crate::report::FigureContext;
 use crate::response::Stat;
@@ -157,7 +156,7 @@ pub struct PsdCurve {
 /// One output's results in one case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputView {
-    pub report: OutputReport,
+    pub report: crate::response::OutputResponse,
     /// Vanmarcke's bandwidth-corrected expected maximum (output units).
     pub vanmarcke_max: Stat,
     /// Vanmarcke's δ.
@@ -279,30 +278,13 @@ impl ProjectSnapshot {
                     }
                     match cx.engine(i) {
                         Ok(engine) => {
-                            let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
                             for (view, o) in outputs.iter_mut().zip(&a.basis.outputs) {
                                 if let Ok(s) = engine.response_psd(o) {
                                     view.psd = psd_curve(&engine.grid.omega, &s);
                                 }
-                                let max_of = view.report.davenport.max_of;
-                                if let Ok(r) = crate::response::summarize(
-                                    engine,
-                                    o,
-                                    duration_s,
-                                    max_of,
-                                    None,
-                                    Stat::na("not needed"),
-                                ) {
-                                    view.vanmarcke_delta = r.vanmarcke_delta;
-                                    let base = match max_of {
-                                        crate::response::extremes::MaxOf::Y => r.mean,
-                                        crate::response::extremes::MaxOf::AbsY => r.mean.abs(),
-                                    };
-                                    view.vanmarcke_max = match r.davenport.vanmarcke_peak_factor.value() {
-                                        Some(pf) => Stat::Value(base + r.rms * pf),
-                                        None => r.davenport.vanmarcke_peak_factor,
-                                    };
-                                }
+                                // Vanmarcke's figures as the response stage computed them.
+                                view.vanmarcke_delta = view.report.vanmarcke_delta.clone();
+                                view.vanmarcke_max = view.report.vanmarcke_expected_max();
                             }
                         }
                         Err(e) => warnings.push(format!("workbench: PSD curves not drawn: {e}")),

@@ -177,8 +177,8 @@ fn rsm(r: &RunResult, name: &str) -> (f64, f64, f64) {
         panic!("no output {name}: {:?}", r.cases[0].outputs.iter().map(|o| &o.name).collect::<Vec<_>>())
     });
     match &o.rsm {
-        deckspec::project::stage::response::RsmReport::Value(v) => (v.srss, v.cqc, v.abs),
-        other @ deckspec::project::stage::response::RsmReport::NotApplicable { .. } => {
+        deckspec::response::RsmResult::Value(v) => (v.srss, v.cqc, v.abs),
+        other @ deckspec::response::RsmResult::NotApplicable { .. } => {
             panic!("{name}: {other:?}")
         }
     }

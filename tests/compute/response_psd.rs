@@ -598,7 +598,11 @@ fn summary_serialises_with_the_run_field_names() {
         &basis.outputs[0],
         1000.0,
         MaxOf::Y,
-        Some(deckspec::response::RsmSummary { srss: 1.0, cqc: 1.0, abs: 1.0 }),
+        deckspec::response::RsmResult::Value(deckspec::response::RsmSummary {
+            srss: 1.0,
+            cqc: 1.0,
+            abs: 1.0,
+        }),
         Stat::Value(3.0),
     )
     .unwrap();
@@ -612,6 +616,26 @@ fn summary_serialises_with_the_run_field_names() {
     for key in ["srss", "cqc", "abs"] {
         assert!(v["rsm"][key].is_number());
     }
+    // The one result type carries more than the run's JSON shows: the rest is skipped, so
+    // the JSON keeps its shape exactly.
+    let keys = |v: &serde_json::Value| -> Vec<String> {
+        let mut k = v.as_object().expect("an object").keys().cloned().collect::<Vec<_>>();
+        k.sort_unstable();
+        k
+    };
+    let mut want = ["name", "unit", "rms", "mean", "nu0_hz", "davenport", "rsm", "overlap_percent"];
+    want.sort_unstable();
+    assert_eq!(keys(&v), want);
+    let mut want = ["max_of", "peak_factor", "peak_factor_std", "expected_max"];
+    want.sort_unstable();
+    assert_eq!(keys(&v["davenport"]), want);
+    // Vanmarcke's expected maximum from the kept figures: E[y] + σ k_V (max of y, not |y|),
+    // k_V from δ and n = ν₀⁺T directly; the same arithmetic, so equal to the last bit.
+    let (sigma, mean) = (s.rms.value().unwrap(), s.mean.value().unwrap());
+    let n = s.nu0_hz.value().unwrap() * 1000.0;
+    let (kv, _) = vanmarcke_peak_factor(n, s.vanmarcke_delta.value().unwrap()).unwrap();
+    assert_eq!(s.vanmarcke_expected_max(), Stat::Value(mean + sigma * kv));
+    assert_eq!(s.davenport.vanmarcke_peak_factor, Stat::Value(kv));
 }
 
 // ---------- grid ----------
@@ -824,10 +848,11 @@ fn bulk_extremes_agree_with_the_full_summary() {
     let deck = white_z(&[0.1, 100.0], 0.01);
     let e = PsdEngine::new(&basis, &deck, &[0.05], &PsdOptions::default()).unwrap();
     let bulk = e.extremes_many(&basis.outputs[..1], 1000.0, MaxOf::AbsY).unwrap();
+    let no_rsm = deckspec::response::RsmResult::NotApplicable { not_applicable: "none".into() };
     let full =
-        deckspec::response::summarize(&e, &basis.outputs[0], 1000.0, MaxOf::AbsY, None, Stat::na("none"))
+        deckspec::response::summarize(&e, &basis.outputs[0], 1000.0, MaxOf::AbsY, no_rsm, Stat::na("none"))
             .unwrap();
-    assert!((bulk[0].rms - full.rms).abs() < 1e-15);
+    assert!((bulk[0].rms - full.rms.value().unwrap()).abs() < 1e-15);
     assert_eq!(bulk[0].nu0_hz, full.nu0_hz.value());
     assert_eq!(bulk[0].expected_max, full.davenport.expected_max.value());
     // Too short a duration: not applicable in both forms.

@@ -11,41 +11,11 @@ use crate::modal::ModalBasis;
 use crate::project::ProjectError;
 use crate::project::file::{CaseSpec, Project};
 use crate::response::critical::{self, CriticalInput, CriticalRanking, CriticalValue};
-use crate::response::extremes::MaxOf;
+use crate::response::extremes::{DavenportResult, MaxOf};
 use crate::response::grid::GridOptions;
 use crate::response::psd::{PsdEngine, PsdOptions};
 use crate::response::rsm::{self, DirectionRule, RsmSpectrum, RsmVariant};
-use crate::response::{RsmSummary, Stat, overlap, summarize};
-
-/// Davenport figures as reported by `deckspec run`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DavenportReport {
-    pub max_of: MaxOf,
-    pub peak_factor: Stat,
-    pub peak_factor_std: Stat,
-    pub expected_max: Stat,
-}
-
-/// RSM figures, or why there are none.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum RsmReport {
-    Value(RsmSummary),
-    NotApplicable { not_applicable: String },
-}
-
-/// One output's results in one case.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct OutputReport {
-    pub name: String,
-    pub unit: &'static str,
-    pub rms: Stat,
-    pub mean: Stat,
-    pub nu0_hz: Stat,
-    pub davenport: DavenportReport,
-    pub rsm: RsmReport,
-    pub overlap_percent: Stat,
-}
+use crate::response::{OutputResponse, RsmResult, RsmSummary, Stat, overlap, summarize};
 
 /// One mode as reported per case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -63,7 +33,7 @@ pub struct CaseResult {
     pub modes: Vec<ModeReport>,
     /// Overlap of the structure's and the excitation's densities (all directions, %).
     pub overlap_percent: Stat,
-    pub outputs: Vec<OutputReport>,
+    pub outputs: Vec<OutputResponse>,
     /// The outputs ranked by how critical they are (criterion in `critical.criterion`).
     pub critical: CriticalRanking,
     pub warnings: Vec<String>,
@@ -134,7 +104,7 @@ pub fn psd_outputs(
     deck: &DeckPsd,
     duration_s: f64,
     what: PsdPoint,
-) -> Result<(Vec<OutputReport>, Stat, Vec<String>, PsdEngine), crate::response::ResponseError> {
+) -> Result<(Vec<OutputResponse>, Stat, Vec<String>, PsdEngine), crate::response::ResponseError> {
     let mut warnings = Vec::new();
     let opts = PsdOptions {
         grid: GridOptions { coverage: project.coverage, ..GridOptions::default() },
@@ -167,22 +137,8 @@ pub fn psd_outputs(
     };
     let mut outs = Vec::with_capacity(basis.outputs.len());
     for (o, ov) in basis.outputs.iter().zip(overlaps) {
-        let r = summarize(&engine, o, duration_s, MaxOf::AbsY, None, ov)?;
-        outs.push(OutputReport {
-            name: r.name,
-            unit: r.unit,
-            rms: Stat::finite_or(r.rms, "non-finite σ"),
-            mean: Stat::finite_or(r.mean, "non-finite mean"),
-            nu0_hz: r.nu0_hz,
-            davenport: DavenportReport {
-                max_of: r.davenport.max_of,
-                peak_factor: r.davenport.peak_factor,
-                peak_factor_std: r.davenport.peak_factor_std,
-                expected_max: r.davenport.expected_max,
-            },
-            rsm: RsmReport::NotApplicable { not_applicable: PSD_NO_RSM.into() },
-            overlap_percent: r.overlap_percent,
-        });
+        let rsm = RsmResult::NotApplicable { not_applicable: PSD_NO_RSM.into() };
+        outs.push(summarize(&engine, o, duration_s, MaxOf::AbsY, rsm, ov)?);
     }
     Ok((outs, total, warnings, engine))
 }
@@ -264,24 +220,23 @@ pub fn response_stage(
                         warnings.push(w);
                     }
                 }
-                outs.push(OutputReport {
+                outs.push(OutputResponse {
                     name: o.name.clone(),
                     unit: o.quantity.unit(),
                     rms: na(),
                     mean: na(),
                     nu0_hz: na(),
-                    davenport: DavenportReport {
-                        max_of: MaxOf::AbsY,
-                        peak_factor: na(),
-                        peak_factor_std: na(),
-                        expected_max: na(),
-                    },
-                    rsm: RsmReport::Value(RsmSummary {
+                    peak_rate_hz: na(),
+                    irregularity: na(),
+                    vanmarcke_delta: na(),
+                    davenport: DavenportResult::not_applicable(MaxOf::AbsY, RSM_NO_PSD),
+                    rsm: RsmResult::Value(RsmSummary {
                         srss: r.combined.srss,
                         cqc: r.combined.cqc,
                         abs: r.combined.abs,
                     }),
                     overlap_percent: Stat::na("response-spectrum case: the overlap needs a PSD"),
+                    dynamic_amplification: na(),
                 });
             }
             (outs, Stat::na("response-spectrum case: the overlap needs a PSD"), None)
@@ -301,7 +256,7 @@ pub fn response_stage(
 }
 
 /// The critical-outputs ranking of a case's outputs (`crate::response::critical`).
-fn critical_ranking(outputs: &[OutputReport], limits: &[Option<f64>], psd: bool) -> CriticalRanking {
+fn critical_ranking(outputs: &[OutputResponse], limits: &[Option<f64>], psd: bool) -> CriticalRanking {
     let why = |s: &Stat| match s {
         Stat::Value(v) => Ok(*v),
         Stat::NotApplicable { not_applicable } => Err(not_applicable.clone()),
@@ -316,8 +271,8 @@ fn critical_ranking(outputs: &[OutputReport], limits: &[Option<f64>], psd: bool)
                 why(&o.davenport.expected_max)
             } else {
                 match &o.rsm {
-                    RsmReport::Value(r) => Ok(r.cqc),
-                    RsmReport::NotApplicable { not_applicable } => Err(not_applicable.clone()),
+                    RsmResult::Value(r) => Ok(r.cqc),
+                    RsmResult::NotApplicable { not_applicable } => Err(not_applicable.clone()),
                 }
             },
             limit: limits.get(i).copied().flatten(),

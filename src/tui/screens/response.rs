@@ -6,8 +6,8 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table, TableState, Wrap};
 
-use crate::project::stage::response::RsmReport;
 use crate::project::text::printable;
+use crate::response::RsmResult;
 use crate::tui::app::App;
 use crate::tui::widgets::{block, current_case, kv, log_labels, num, pct, stat};
 
@@ -101,7 +101,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
         Line::styled(format!("Davenport{dur}"), t.dim()),
     ];
     match &r.rsm {
-        RsmReport::Value(v) => {
+        RsmResult::Value(v) => {
             lines.push(Line::styled("response spectrum", t.header()));
             lines.push(Line::from(format!(
                 " SRSS {}  CQC {}  ABS {} {u}",
@@ -110,7 +110,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
                 num(v.abs)
             )));
         }
-        RsmReport::NotApplicable { .. } => {
+        RsmResult::NotApplicable { .. } => {
             lines.push(Line::styled("SRSS / CQC / ABS: n/a (PSD case)", t.dim()));
         }
     }
