@@ -92,7 +92,7 @@ fn main() -> anyhow::Result<()> {
         r.model.elements,
         r.model.free_dofs,
         r.model.modes,
-        r.cases[0].modes[0].f_hz,
+        r.modes[0].f_hz,
         r.artefacts.basis.outputs.len(),
         r.cases.len(),
         if sweeps_in_project > 0 {
@@ -183,7 +183,7 @@ fn main() -> anyhow::Result<()> {
         let t = Instant::now();
         let r = p.run(&load(dir)?, None)?;
         edits.push(t.elapsed().as_secs_f64());
-        anyhow::ensure!((r.cases[0].modes[0].xi - xi).abs() < 1e-15, "the edit took effect");
+        anyhow::ensure!((r.modes[0].xi - xi).abs() < 1e-15, "the edit took effect");
     }
     anyhow::ensure!(
         p.counters.modes_solved + p.counters.modes_loaded == 1,
@@ -219,7 +219,7 @@ fn main() -> anyhow::Result<()> {
             live.request(dir);
             let r = wait_done()?;
             live_edits.push(t.elapsed().as_secs_f64());
-            anyhow::ensure!((r.cases[0].modes[0].xi - xi).abs() < 1e-15, "the edit took effect");
+            anyhow::ensure!((r.modes[0].xi - xi).abs() < 1e-15, "the edit took effect");
         }
         println!(
             "damping edit on disk → Done from Live (worker thread, excluding the debounce): median {:.1} ms, min {:.1} ms, max {:.1} ms (target < 100 ms)",

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use deckspec::project::longterm::LongTermResult;
+use deckspec::project::result::ModeReport;
 use deckspec::project::result::RunResult;
 use deckspec::project::stage::response::CaseResult;
 use deckspec::project::sweep::SweepResult;
@@ -108,7 +109,7 @@ fn stat(s: &Stat, prec: usize) -> String {
     }
 }
 
-fn case_table(out: &mut String, c: &CaseResult) {
+fn case_table(out: &mut String, c: &CaseResult, modes: &[ModeReport]) {
     let _ = writeln!(out, "\ncase \"{}\" ({})", c.name, c.excitation.kind);
     if let Some(s) = &c.excitation.sea {
         let _ = writeln!(out, "  sea state: Hs {:.3} m, Tp {:.3} s, Tz {:.3} s", s.hs_m, s.tp_s, s.tz_s);
@@ -131,7 +132,7 @@ fn case_table(out: &mut String, c: &CaseResult) {
     }
     let _ = writeln!(out, "  overlap structure/excitation: {} %", stat(&c.overlap_percent, 3));
     let _ = writeln!(out, "  {:>4} {:>10} {:>8}", "mode", "f (Hz)", "ξ");
-    for m in &c.modes {
+    for m in modes {
         let _ = writeln!(out, "  {:>4} {:>10.4} {:>8.4}", m.mode, m.f_hz, m.xi);
     }
     let w = c
@@ -392,7 +393,7 @@ pub fn table(r: &RunResult) -> String {
         let _ = writeln!(out, "{w}");
     }
     for c in &r.cases {
-        case_table(&mut out, c);
+        case_table(&mut out, c, &r.modes);
     }
     for s in &r.sweeps {
         sweep_table(&mut out, s);

@@ -57,7 +57,7 @@ struct Summary {
 }
 
 fn summarize(r: &RunResult) -> Summary {
-    let first_frequency_hz = r.cases.first().and_then(|c| c.modes.first()).map(|m| m.f_hz);
+    let first_frequency_hz = r.modes.first().map(|m| m.f_hz);
     let overlap_percent = r
         .cases
         .iter()

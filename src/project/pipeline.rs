@@ -16,7 +16,7 @@ use super::cancel::{Cancel, RunStop};
 use super::file::{CaseSpec, Project};
 use super::key::{hash_parts, json_bytes, parse_key};
 use super::longterm::{LongTermResult, long_term_sets};
-use super::result::{Artefacts, CheckReport, ModelSummary, ModesSource, RUN_SCHEMA, RunResult};
+use super::result::{Artefacts, CheckReport, ModeReport, ModelSummary, ModesSource, RUN_SCHEMA, RunResult};
 use super::stage::excitation::{ExcitationResult, case_files, read, show};
 use super::stage::parse::ModelFiles;
 use super::stage::response::CaseResult;
@@ -531,6 +531,7 @@ impl Pipeline {
                 total_mass_kg: analysis.total_mass[0].max(analysis.total_mass[1]).max(analysis.total_mass[2]),
                 modes_from: imported.as_ref().map(|f| f.from.clone()),
             },
+            modes: ModeReport::table(&basis, &xi),
             cases: results,
             warnings,
             notices,

@@ -14,8 +14,33 @@ use crate::modal::ModalBasis;
 use crate::model::Model;
 use crate::modes::ModalAnalysis;
 
-/// JSON schema name of a run result.
-pub const RUN_SCHEMA: &str = "deckspec.run/1";
+/// JSON schema name of a run result. `/2`: the mode table is one top-level `modes`, no
+/// longer repeated in every case (`/1` had `cases[].modes`, the same table in each).
+pub const RUN_SCHEMA: &str = "deckspec.run/2";
+
+/// One row of the run's mode table.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeReport {
+    /// 1-based mode number of the basis.
+    pub mode: usize,
+    pub f_hz: f64,
+    /// Damping ratio: from the project's `[damping]`, one per mode, the same in every case
+    /// (the response of each case, the sweeps and the long-term sets use this one table).
+    pub xi: f64,
+}
+
+impl ModeReport {
+    /// The mode table of `basis` with the damping ratios `xi` (one per mode).
+    pub fn table(basis: &ModalBasis, xi: &[f64]) -> Vec<Self> {
+        basis
+            .omega
+            .iter()
+            .zip(xi)
+            .enumerate()
+            .map(|(i, (w, x))| Self { mode: i + 1, f_hz: w / (2.0 * std::f64::consts::PI), xi: *x })
+            .collect()
+    }
+}
 
 /// Where the modes of a run came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -50,6 +75,8 @@ pub struct RunResult {
     pub schema: &'static str,
     pub project: String,
     pub model: ModelSummary,
+    /// The modes of the basis with their damping ratios, one table for all cases.
+    pub modes: Vec<ModeReport>,
     #[serde(serialize_with = "serialize_arcs")]
     pub cases: Vec<Arc<CaseResult>>,
     /// Model and project diagnostics, each starting `note:` or `warning:`.

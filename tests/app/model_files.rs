@@ -46,7 +46,7 @@ fn denser(path: &Path, factor: f64) {
 }
 
 fn f1(r: &RunResult) -> f64 {
-    r.cases[0].modes[0].f_hz
+    r.modes[0].f_hz
 }
 
 #[test]
@@ -168,5 +168,5 @@ fn an_edit_of_a_symlinked_models_target_is_seen() {
     assert!(toml.contains(damping), "the tutorial's damping line moved");
     std::fs::write(real.join("project.toml"), toml.replacen(damping, "constant = 0.04", 1)).expect("edit");
     let r = next_end(&rx).expect("the project target's edit is seen");
-    assert!((r.cases[0].modes[0].xi - 0.04).abs() < 1e-15);
+    assert!((r.modes[0].xi - 0.04).abs() < 1e-15);
 }

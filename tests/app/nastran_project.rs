@@ -92,7 +92,7 @@ fn denser(dir: &Path, factor: f64) {
 }
 
 fn f1(r: &RunResult) -> f64 {
-    r.cases[0].modes[0].f_hz
+    r.modes[0].f_hz
 }
 
 #[test]

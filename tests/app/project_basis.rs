@@ -532,13 +532,13 @@ fn the_basis_file_keys_the_import_and_is_watched() {
     assert_eq!((pipeline.imported.reads, again.counters.basis, again.counters.response), (1, 1, 2));
     assert_eq!(first.cases, again.cases);
     // mode 1 at 1.5 Hz instead of the file's
-    let f1 = first.cases[0].modes[0].f_hz;
+    let f1 = first.modes[0].f_hz;
     let edited = example.replacen(&format!("\"frequency_hz\": {f1}"), "\"frequency_hz\": 1.5", 1);
     assert_ne!(edited, example, "mode 1's frequency {f1} not found as written");
     std::fs::write(&basis, edited).expect("write");
     let third = pipeline.run(&p, None).expect("runs");
     assert_eq!((pipeline.imported.reads, third.counters.basis), (2, 2));
-    assert_eq!(third.cases[0].modes[0].f_hz, 1.5);
+    assert_eq!(third.modes[0].f_hz, 1.5);
 }
 
 // ---------------------------------------------------------------- the geometry drawn

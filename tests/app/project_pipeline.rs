@@ -46,7 +46,7 @@ fn edits_rerun_only_the_stages_they_reach() {
         (1, 1, 0, 1, 2, 4)
     );
     assert_eq!(r2.model.modes_source, ModesSource::Memory);
-    assert!(r2.cases[0].modes.iter().all(|m| m.xi == 0.05));
+    assert!(r2.modes.iter().all(|m| m.xi == 0.05));
     // More damping, less resonant response (the quasi-static part is unchanged: the
     // difference is small for this wave-band excitation, but it must go down).
     assert!(sigma(&r2, 0, "lamp displacement uy") < sigma(&r0, 0, "lamp displacement uy"));
@@ -81,7 +81,7 @@ fn edits_rerun_only_the_stages_they_reach() {
     std::fs::write(&inp, text.replace("*MASS, ELSET=LAMP\n 500.", "*MASS, ELSET=LAMP\n 600.")).unwrap();
     let r5 = p.run(&load(&dir).unwrap(), None).unwrap();
     assert_eq!((p.counters.parse, p.counters.modes_solved), (2, 2));
-    assert!(r5.cases[0].modes[0].f_hz < r4.cases[0].modes[0].f_hz, "a heavier lamp lowers f1");
+    assert!(r5.modes[0].f_hz < r4.modes[0].f_hz, "a heavier lamp lowers f1");
 }
 
 #[test]
@@ -388,7 +388,7 @@ fn density_edit_reuses_the_symbolic_factorisation_topology_edit_does_not() {
     assert_eq!((c.parse, c.assembly, c.symbolic, c.numeric_factor, c.modes_solved), (2, 2, 1, 2, 2));
     // Heavier steel, same stiffness: every frequency goes down (the top mass does not change,
     // so not by the full √(7850/8100)).
-    for (a, b) in r1.cases[0].modes.iter().zip(&r0.cases[0].modes) {
+    for (a, b) in r1.modes.iter().zip(&r0.modes) {
         assert!(a.f_hz < b.f_hz && a.f_hz > b.f_hz * (7850.0f64 / 8100.0).sqrt() * (1.0 - 1e-9));
     }
     // A fresh pipeline (its own symbolic analysis) gives the same modes to rounding: the
@@ -399,7 +399,7 @@ fn density_edit_reuses_the_symbolic_factorisation_topology_edit_does_not() {
     fresh.disk_cache = false;
     let rf = fresh.run(&load(&dir).unwrap(), None).unwrap();
     assert_eq!(fresh.counters.symbolic, 1);
-    for (a, b) in rf.cases[0].modes.iter().zip(&r1.cases[0].modes) {
+    for (a, b) in rf.modes.iter().zip(&r1.modes) {
         assert!((a.f_hz - b.f_hz).abs() <= 1e-10 * b.f_hz, "{} vs {}", a.f_hz, b.f_hz);
     }
 

@@ -59,7 +59,7 @@ fn edit(dir: &Path, from: &str, to: &str) {
 }
 
 fn frequencies(r: &deckspec::project::RunResult) -> Vec<f64> {
-    r.cases[0].modes.iter().map(|m| m.f_hz).collect()
+    r.modes.iter().map(|m| m.f_hz).collect()
 }
 
 /// The two pendulum modes √(g/L)/2π and the rope's axial mode √(EA/(L m))/2π, to 1e-6: the

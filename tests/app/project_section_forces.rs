@@ -203,7 +203,7 @@ fn two_mode_section_forces_match_the_hand_computation() {
     let (omega, phi, gamma) = hand_modes();
     // FE x-bending frequencies equal the hand ones (B33 is exact for nodal loads; the beam's
     // own mass is 1e-8 of the point masses): 1e-6 relative.
-    let f: Vec<f64> = r.cases[0].modes.iter().map(|m| m.f_hz * 2.0 * std::f64::consts::PI).collect();
+    let f: Vec<f64> = r.modes.iter().map(|m| m.f_hz * 2.0 * std::f64::consts::PI).collect();
     for w in omega {
         assert!(f.iter().any(|x| (x - w).abs() < 1e-6 * w), "ω {w} not among {f:?}");
     }

@@ -170,7 +170,7 @@ heading_deg = [60, 90]
 
     // JSON: the run schema keeps its name; sweeps are an added field.
     let v = serde_json::to_value(&r3).expect("json");
-    assert_eq!(v["schema"], "deckspec.run/1");
+    assert_eq!(v["schema"], "deckspec.run/2");
     let j = &v["sweeps"][0];
     assert_eq!(j["kind"], "hs_tp");
     assert_eq!(j["rows"]["name"], "hs_m");

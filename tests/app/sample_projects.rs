@@ -177,7 +177,7 @@ fn assert_links_move_rigidly(crane: &Crane, r: &RunResult, project: &str) {
 /// overlap % and Davenport E[max] are integrals on fixed grids of those modes, 1e-3 relative.
 fn assert_headline(r: &RunResult, project: &str, freqs_hz: [f64; 3], cases: &[(&str, f64, &str, f64)]) {
     // Printed (`--nocapture`) so that a deliberate model change can re-store the values.
-    let f: Vec<f64> = r.cases[0].modes.iter().take(3).map(|m| m.f_hz).collect();
+    let f: Vec<f64> = r.modes.iter().take(3).map(|m| m.f_hz).collect();
     eprintln!("{project}: f1..f3 = {f:?} Hz");
     for (case, _, output, _) in cases {
         let c = r.cases.iter().find(|c| c.name == *case).expect("case present");
@@ -194,7 +194,7 @@ fn assert_headline(r: &RunResult, project: &str, freqs_hz: [f64; 3], cases: &[(&
     for (case, overlap, output, emax) in cases {
         let c = r.cases.iter().find(|c| c.name == *case).expect("case present");
         for (k, f) in freqs_hz.iter().enumerate() {
-            close(c.modes[k].f_hz, *f, 1e-6, &format!("f{}", k + 1));
+            close(r.modes[k].f_hz, *f, 1e-6, &format!("f{}", k + 1));
         }
         close(c.overlap_percent.value().expect("overlap of a PSD case"), *overlap, 1e-3, "overlap %");
         let o = c.outputs.iter().find(|o| o.name == *output).expect("output present");

@@ -102,7 +102,7 @@ fn assert_quiet(rx: &Events) {
 }
 
 fn xi1(r: &RunResult) -> f64 {
-    r.cases[0].modes[0].xi
+    r.modes[0].xi
 }
 
 fn opts() -> LiveOptions {
@@ -299,7 +299,7 @@ fn included_model_files_are_watched() {
         .expect("denser steel");
     let r = next_done(&rx);
     assert_eq!(r.counters.parse, first.counters.parse + 1);
-    let (f0, f1) = (first.cases[0].modes[0].f_hz, r.cases[0].modes[0].f_hz);
+    let (f0, f1) = (first.modes[0].f_hz, r.modes[0].f_hz);
     // A pipe four times denser lowers f1, by less than the factor 2 that four times all the
     // mass would give (the 500 kg lamp is unchanged).
     assert!(f1 < f0 && f1 > f0 / 2.0, "f1 {f0} → {f1}");

@@ -35,7 +35,7 @@ fn output<'a>(case: &'a Value, name: &str) -> &'a Value {
 #[test]
 fn tutorial_json_has_every_key_and_sane_numbers() {
     let v = json_run(&["run", "projects/tutorial-mast", "--format", "json"]);
-    assert_eq!(v["schema"], "deckspec.run/1");
+    assert_eq!(v["schema"], "deckspec.run/2");
     for k in ["parse_s", "modes_s", "basis_s", "excitation_s", "response_s"] {
         assert!(v["timings"][k].as_f64().unwrap() >= 0.0, "timing {k}");
     }
@@ -51,8 +51,14 @@ fn tutorial_json_has_every_key_and_sane_numbers() {
     // The warnings are the same whether the modes were solved or loaded from the cache.
     let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap()).collect();
     assert!(warnings.iter().any(|w| w.contains("direction z: the 10 modes capture")), "{warnings:?}");
-    let modes = c["modes"].as_array().unwrap();
+    // deckspec.run/2: one mode table for the run, none in the cases.
+    let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 10);
+    assert_eq!(v["model"]["modes"], 10);
+    for (i, m) in modes.iter().enumerate() {
+        assert_eq!(m["mode"], i + 1);
+    }
+    assert!(cases.iter().all(|c| c.get("modes").is_none()), "a case repeats the mode table");
     // The first bending pair of the mast: 1.666 Hz (tests/modes_mast pins it against theory).
     let f1 = modes[0]["f_hz"].as_f64().unwrap();
     assert!((f1 - 1.666).abs() < 0.01, "f1 = {f1}");

@@ -17,20 +17,11 @@ use crate::response::psd::{PsdEngine, PsdOptions};
 use crate::response::rsm::{self, DirectionRule, RsmSpectrum, RsmVariant};
 use crate::response::{OutputResponse, RsmResult, RsmSummary, Stat, overlap, summarize};
 
-/// One mode as reported per case.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct ModeReport {
-    pub mode: usize,
-    pub f_hz: f64,
-    pub xi: f64,
-}
-
 /// Everything computed for one case.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CaseResult {
     pub name: String,
     pub excitation: ExcitationSummary,
-    pub modes: Vec<ModeReport>,
     /// Overlap of the structure's and the excitation's densities (all directions, %).
     pub overlap_percent: Stat,
     pub outputs: Vec<OutputResponse>,
@@ -180,13 +171,6 @@ pub fn response_stage(
         )));
     }
     let analysis = |e: &dyn std::fmt::Display| ProjectError::Analysis(format!("case \"{}\": {e}", case.name));
-    let modes = basis
-        .omega
-        .iter()
-        .zip(xi)
-        .enumerate()
-        .map(|(i, (w, x))| ModeReport { mode: i + 1, f_hz: w / (2.0 * std::f64::consts::PI), xi: *x })
-        .collect();
     let mut warnings = exc.summary.warnings.clone();
     let coverage = project.coverage;
     let (outputs, overlap_percent, engine) = match &exc.excitation {
@@ -246,7 +230,6 @@ pub fn response_stage(
     let result = CaseResult {
         name: case.name.clone(),
         excitation: exc.summary.clone(),
-        modes,
         overlap_percent,
         outputs,
         critical,
