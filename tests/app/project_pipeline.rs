@@ -527,3 +527,47 @@ fn clamped_coverage_says_how_much_variance_it_adds() {
         assert!((got - pct).abs() <= 0.005 + 1e-6 * pct, "{name}: {got} % vs {pct} %");
     }
 }
+
+/// The PSD engine the response stage built is the one the run keeps (#16 item 4): one per
+/// PSD case and none for a response-spectrum case; it carries the stage's convergence check
+/// (a figure-side rebuild had none); its σ is the reported σ to the bit; the figures read
+/// that very engine; and a run served from the response cache hands back the same engine
+/// (the same allocation), not a rebuilt one.
+#[test]
+fn the_response_stages_psd_engine_is_kept_and_read_by_the_figures() {
+    use deckspec::project::stage::excitation::Excitation;
+    use deckspec::response::Stat;
+    use deckspec::response::stats::SpectralStats;
+    let (_tmp, dir) = tutorial_copy();
+    let project = load(&dir).unwrap();
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r0 = p.run(&project, None).unwrap();
+    assert_eq!(r0.artefacts.engines.len(), r0.cases.len());
+    let cx = deckspec::report::FigureContext::new(&r0);
+    let mut psd_cases = 0;
+    for (i, (c, e)) in r0.cases.iter().zip(&r0.artefacts.engines).enumerate() {
+        let psd = matches!(r0.artefacts.excitations[i].excitation, Excitation::Psd(_));
+        assert_eq!(e.is_some(), psd, "case {}", c.name);
+        let Some(e) = e else { continue };
+        psd_cases += 1;
+        assert!(e.convergence.is_some(), "case {}: not the response stage's engine", c.name);
+        assert_eq!(e.policy, project.coverage);
+        let read = std::ptr::from_ref(cx.engine(i).expect("engine"));
+        assert_eq!(read, std::sync::Arc::as_ptr(e), "case {}: the figures read another engine", c.name);
+        for (o, rep) in r0.artefacts.basis.outputs.iter().zip(&c.outputs) {
+            let st = SpectralStats::from_moments(&e.moments(o).expect("moments"));
+            assert_eq!(rep.rms, Stat::Value(st.rms), "case {}, {}", c.name, o.name);
+        }
+    }
+    assert!(psd_cases > 0, "the tutorial has PSD cases");
+    let r1 = p.run(&project, None).unwrap();
+    assert_eq!(p.counters.response, r0.counters.response, "the second run is served from the cache");
+    for (a, b) in r0.artefacts.engines.iter().zip(&r1.artefacts.engines) {
+        match (a, b) {
+            (Some(a), Some(b)) => assert!(std::sync::Arc::ptr_eq(a, b), "engine rebuilt"),
+            (None, None) => {}
+            _ => panic!("engine present in one run only"),
+        }
+    }
+}
