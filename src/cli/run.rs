@@ -7,10 +7,12 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use deckspec::project::longterm::LongTermResult;
+use deckspec::project::result::ModeReport;
 use deckspec::project::result::RunResult;
-use deckspec::project::stage::response::{CaseResult, RsmReport};
+use deckspec::project::stage::response::CaseResult;
 use deckspec::project::sweep::SweepResult;
 use deckspec::project::{Pipeline, ProjectError};
+use deckspec::response::RsmResult;
 use deckspec::response::critical::CriticalValue;
 use deckspec::response::{DIRECTIONS, Stat};
 
@@ -107,7 +109,7 @@ fn stat(s: &Stat, prec: usize) -> String {
     }
 }
 
-fn case_table(out: &mut String, c: &CaseResult) {
+fn case_table(out: &mut String, c: &CaseResult, modes: &[ModeReport]) {
     let _ = writeln!(out, "\ncase \"{}\" ({})", c.name, c.excitation.kind);
     if let Some(s) = &c.excitation.sea {
         let _ = writeln!(out, "  sea state: Hs {:.3} m, Tp {:.3} s, Tz {:.3} s", s.hs_m, s.tp_s, s.tz_s);
@@ -130,7 +132,7 @@ fn case_table(out: &mut String, c: &CaseResult) {
     }
     let _ = writeln!(out, "  overlap structure/excitation: {} %", stat(&c.overlap_percent, 3));
     let _ = writeln!(out, "  {:>4} {:>10} {:>8}", "mode", "f (Hz)", "ξ");
-    for m in &c.modes {
+    for m in modes {
         let _ = writeln!(out, "  {:>4} {:>10.4} {:>8.4}", m.mode, m.f_hz, m.xi);
     }
     let w = c
@@ -157,10 +159,10 @@ fn case_table(out: &mut String, c: &CaseResult) {
     );
     for o in &c.outputs {
         let (srss, cqc, abs) = match &o.rsm {
-            RsmReport::Value(r) => {
+            RsmResult::Value(r) => {
                 (format!("{:.4e}", r.srss), format!("{:.4e}", r.cqc), format!("{:.4e}", r.abs))
             }
-            RsmReport::NotApplicable { .. } => ("—".into(), "—".into(), "—".into()),
+            RsmResult::NotApplicable { .. } => ("—".into(), "—".into(), "—".into()),
         };
         let f = |s: &Stat, p: usize| s.value().map_or_else(|| "—".to_string(), |v| format!("{v:.p$}"));
         let _ = writeln!(
@@ -391,7 +393,7 @@ pub fn table(r: &RunResult) -> String {
         let _ = writeln!(out, "{w}");
     }
     for c in &r.cases {
-        case_table(&mut out, c);
+        case_table(&mut out, c, &r.modes);
     }
     for s in &r.sweeps {
         sweep_table(&mut out, s);

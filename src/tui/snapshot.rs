@@ -7,7 +7,6 @@ use std::sync::Arc;
 use crate::project::file::{CaseKind, Project};
 use crate::project::result::RunResult;
 use crate::project::stage::excitation::Excitation;
-use crate::project::stage::response::OutputReport;
 use crate::project::stage::{StageCounters, StageTimings};
 use crate::report::FigureContext;
 use crate::response::Stat;
@@ -157,7 +156,7 @@ pub struct PsdCurve {
 /// One output's results in one case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputView {
-    pub report: OutputReport,
+    pub report: crate::response::OutputResponse,
     /// Vanmarcke's bandwidth-corrected expected maximum (output units).
     pub vanmarcke_max: Stat,
     /// Vanmarcke's δ.
@@ -239,11 +238,7 @@ impl ProjectSnapshot {
     /// came from) supplies the damping text and the editable sea-state values.
     pub fn build(result: &RunResult, project: Option<&Project>) -> Self {
         let a = &result.artefacts;
-        let cx = FigureContext {
-            run: result,
-            coverage: project.map(|p| p.coverage).unwrap_or_default(),
-            date: String::new(),
-        };
+        let cx = FigureContext { run: result, date: String::new() };
         let mut cases = Vec::new();
         for (i, case) in result.cases.iter().enumerate() {
             let spec = project.and_then(|p| p.cases.iter().find(|c| c.name == case.name));
@@ -273,7 +268,7 @@ impl ProjectSnapshot {
             let mut curve = None;
             let mut warnings = case.warnings.clone();
             if let Some(exc) = a.excitations.get(i) {
-                if let Excitation::Psd(deck) = &exc.excitation {
+                if let Excitation::Psd(_) = &exc.excitation {
                     match curves(&cx, i) {
                         Ok(c) => {
                             mode_overlap.clone_from(&c.mode_overlap);
@@ -281,32 +276,15 @@ impl ProjectSnapshot {
                         }
                         Err(e) => warnings.push(format!("workbench: densities not drawn: {e}")),
                     }
-                    match cx.engine(deck) {
+                    match cx.engine(i) {
                         Ok(engine) => {
-                            let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
                             for (view, o) in outputs.iter_mut().zip(&a.basis.outputs) {
                                 if let Ok(s) = engine.response_psd(o) {
                                     view.psd = psd_curve(&engine.grid.omega, &s);
                                 }
-                                let max_of = view.report.davenport.max_of;
-                                if let Ok(r) = crate::response::summarize(
-                                    &engine,
-                                    o,
-                                    duration_s,
-                                    max_of,
-                                    None,
-                                    Stat::na("not needed"),
-                                ) {
-                                    view.vanmarcke_delta = r.vanmarcke_delta;
-                                    let base = match max_of {
-                                        crate::response::extremes::MaxOf::Y => r.mean,
-                                        crate::response::extremes::MaxOf::AbsY => r.mean.abs(),
-                                    };
-                                    view.vanmarcke_max = match r.davenport.vanmarcke_peak_factor.value() {
-                                        Some(pf) => Stat::Value(base + r.rms * pf),
-                                        None => r.davenport.vanmarcke_peak_factor,
-                                    };
-                                }
+                                // Vanmarcke's figures as the response stage computed them.
+                                view.vanmarcke_delta = view.report.vanmarcke_delta.clone();
+                                view.vanmarcke_max = view.report.vanmarcke_expected_max();
                             }
                         }
                         Err(e) => warnings.push(format!("workbench: PSD curves not drawn: {e}")),

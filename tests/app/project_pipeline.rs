@@ -46,7 +46,7 @@ fn edits_rerun_only_the_stages_they_reach() {
         (1, 1, 0, 1, 2, 4)
     );
     assert_eq!(r2.model.modes_source, ModesSource::Memory);
-    assert!(r2.cases[0].modes.iter().all(|m| m.xi == 0.05));
+    assert!(r2.modes.iter().all(|m| m.xi == 0.05));
     // More damping, less resonant response (the quasi-static part is unchanged: the
     // difference is small for this wave-band excitation, but it must go down).
     assert!(sigma(&r2, 0, "lamp displacement uy") < sigma(&r0, 0, "lamp displacement uy"));
@@ -81,7 +81,7 @@ fn edits_rerun_only_the_stages_they_reach() {
     std::fs::write(&inp, text.replace("*MASS, ELSET=LAMP\n 500.", "*MASS, ELSET=LAMP\n 600.")).unwrap();
     let r5 = p.run(&load(&dir).unwrap(), None).unwrap();
     assert_eq!((p.counters.parse, p.counters.modes_solved), (2, 2));
-    assert!(r5.cases[0].modes[0].f_hz < r4.cases[0].modes[0].f_hz, "a heavier lamp lowers f1");
+    assert!(r5.modes[0].f_hz < r4.modes[0].f_hz, "a heavier lamp lowers f1");
 }
 
 #[test]
@@ -388,7 +388,7 @@ fn density_edit_reuses_the_symbolic_factorisation_topology_edit_does_not() {
     assert_eq!((c.parse, c.assembly, c.symbolic, c.numeric_factor, c.modes_solved), (2, 2, 1, 2, 2));
     // Heavier steel, same stiffness: every frequency goes down (the top mass does not change,
     // so not by the full √(7850/8100)).
-    for (a, b) in r1.cases[0].modes.iter().zip(&r0.cases[0].modes) {
+    for (a, b) in r1.modes.iter().zip(&r0.modes) {
         assert!(a.f_hz < b.f_hz && a.f_hz > b.f_hz * (7850.0f64 / 8100.0).sqrt() * (1.0 - 1e-9));
     }
     // A fresh pipeline (its own symbolic analysis) gives the same modes to rounding: the
@@ -399,7 +399,7 @@ fn density_edit_reuses_the_symbolic_factorisation_topology_edit_does_not() {
     fresh.disk_cache = false;
     let rf = fresh.run(&load(&dir).unwrap(), None).unwrap();
     assert_eq!(fresh.counters.symbolic, 1);
-    for (a, b) in rf.cases[0].modes.iter().zip(&r1.cases[0].modes) {
+    for (a, b) in rf.modes.iter().zip(&r1.modes) {
         assert!((a.f_hz - b.f_hz).abs() <= 1e-10 * b.f_hz, "{} vs {}", a.f_hz, b.f_hz);
     }
 
@@ -526,5 +526,49 @@ fn clamped_coverage_says_how_much_variance_it_adds() {
         // background points, the constant extension exact) agree far below that.
         let got: f64 = got.parse().expect("a percentage");
         assert!((got - pct).abs() <= 0.005 + 1e-6 * pct, "{name}: {got} % vs {pct} %");
+    }
+}
+
+/// The PSD engine the response stage built is the one the run keeps (#16 item 4): one per
+/// PSD case and none for a response-spectrum case; it carries the stage's convergence check
+/// (a figure-side rebuild had none); its σ is the reported σ to the bit; the figures read
+/// that very engine; and a run served from the response cache hands back the same engine
+/// (the same allocation), not a rebuilt one.
+#[test]
+fn the_response_stages_psd_engine_is_kept_and_read_by_the_figures() {
+    use deckspec::project::stage::excitation::Excitation;
+    use deckspec::response::Stat;
+    use deckspec::response::stats::SpectralStats;
+    let (_tmp, dir) = tutorial_copy();
+    let project = load(&dir).unwrap();
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let r0 = p.run(&project, None).unwrap();
+    assert_eq!(r0.artefacts.engines.len(), r0.cases.len());
+    let cx = deckspec::report::FigureContext::new(&r0);
+    let mut psd_cases = 0;
+    for (i, (c, e)) in r0.cases.iter().zip(&r0.artefacts.engines).enumerate() {
+        let psd = matches!(r0.artefacts.excitations[i].excitation, Excitation::Psd(_));
+        assert_eq!(e.is_some(), psd, "case {}", c.name);
+        let Some(e) = e else { continue };
+        psd_cases += 1;
+        assert!(e.convergence.is_some(), "case {}: not the response stage's engine", c.name);
+        assert_eq!(e.policy, project.coverage);
+        let read = std::ptr::from_ref(cx.engine(i).expect("engine"));
+        assert_eq!(read, std::sync::Arc::as_ptr(e), "case {}: the figures read another engine", c.name);
+        for (o, rep) in r0.artefacts.basis.outputs.iter().zip(&c.outputs) {
+            let st = SpectralStats::from_moments(&e.moments(o).expect("moments"));
+            assert_eq!(rep.rms, Stat::Value(st.rms), "case {}, {}", c.name, o.name);
+        }
+    }
+    assert!(psd_cases > 0, "the tutorial has PSD cases");
+    let r1 = p.run(&project, None).unwrap();
+    assert_eq!(p.counters.response, r0.counters.response, "the second run is served from the cache");
+    for (a, b) in r0.artefacts.engines.iter().zip(&r1.artefacts.engines) {
+        match (a, b) {
+            (Some(a), Some(b)) => assert!(std::sync::Arc::ptr_eq(a, b), "engine rebuilt"),
+            (None, None) => {}
+            _ => panic!("engine present in one run only"),
+        }
     }
 }

@@ -1,6 +1,8 @@
 //! The response stage: PSD or response-spectrum results of every output in one case, their
 //! overlap with the excitation and the critical-outputs ranking.
 
+use std::sync::Arc;
+
 use serde::Serialize;
 
 use super::excitation::{Excitation, ExcitationResult, ExcitationSummary};
@@ -9,59 +11,20 @@ use crate::modal::ModalBasis;
 use crate::project::file::{CaseSpec, Project};
 use crate::project::{AnalysisFault, ProjectError};
 use crate::response::critical::{self, CriticalInput, CriticalRanking, CriticalValue};
-use crate::response::extremes::MaxOf;
+use crate::response::extremes::{DavenportResult, MaxOf};
 use crate::response::grid::GridOptions;
 use crate::response::psd::{PsdEngine, PsdOptions};
 use crate::response::rsm::{self, DirectionRule, RsmSpectrum, RsmVariant};
-use crate::response::{RsmSummary, Stat, overlap, summarize};
-
-/// Davenport figures as reported by `deckspec run`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DavenportReport {
-    pub max_of: MaxOf,
-    pub peak_factor: Stat,
-    pub peak_factor_std: Stat,
-    pub expected_max: Stat,
-}
-
-/// RSM figures, or why there are none.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum RsmReport {
-    Value(RsmSummary),
-    NotApplicable { not_applicable: String },
-}
-
-/// One output's results in one case.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct OutputReport {
-    pub name: String,
-    pub unit: &'static str,
-    pub rms: Stat,
-    pub mean: Stat,
-    pub nu0_hz: Stat,
-    pub davenport: DavenportReport,
-    pub rsm: RsmReport,
-    pub overlap_percent: Stat,
-}
-
-/// One mode as reported per case.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct ModeReport {
-    pub mode: usize,
-    pub f_hz: f64,
-    pub xi: f64,
-}
+use crate::response::{OutputResponse, RsmResult, RsmSummary, Stat, overlap, summarize};
 
 /// Everything computed for one case.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CaseResult {
     pub name: String,
     pub excitation: ExcitationSummary,
-    pub modes: Vec<ModeReport>,
     /// Overlap of the structure's and the excitation's densities (all directions, %).
     pub overlap_percent: Stat,
-    pub outputs: Vec<OutputReport>,
+    pub outputs: Vec<OutputResponse>,
     /// The outputs ranked by how critical they are (criterion in `critical.criterion`).
     pub critical: CriticalRanking,
     pub warnings: Vec<String>,
@@ -70,6 +33,19 @@ pub struct CaseResult {
 const PSD_NO_RSM: &str = "PSD case: the response-spectrum method needs an amplitude or design spectrum; σ and the \
                           Davenport extremes are the results here";
 const RSM_NO_PSD: &str = "response-spectrum case: no PSD, so no σ, ν₀⁺ or Davenport extremes";
+
+/// What the response stage computes for one case: the reported result and, for a PSD case,
+/// the PSD engine its numbers came from (kept in [`crate::project::result::Artefacts`] so
+/// the figures, the workbench and `deckspec export` read that engine instead of building
+/// another).
+#[derive(Debug, Clone)]
+pub struct CaseOutcome {
+    pub result: CaseResult,
+    /// The engine on the response stage's integration grid (`PsdEngine::grid`: the
+    /// project's coverage policy; the convergence check's refined grid is only compared
+    /// against, never reported from); `None` for response-spectrum cases.
+    pub engine: Option<Arc<PsdEngine>>,
+}
 
 /// What a PSD evaluation computes besides σ, ν₀⁺ and the Davenport extremes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -110,7 +86,8 @@ pub fn clamp_warnings(
 }
 
 /// The PSD results of every output of `basis` under the deck PSD `deck`: the output reports,
-/// the structure/excitation overlap and warnings (grid convergence).
+/// the structure/excitation overlap, warnings (grid convergence) and the engine they came
+/// from.
 pub fn psd_outputs(
     project: &Project,
     basis: &ModalBasis,
@@ -118,7 +95,7 @@ pub fn psd_outputs(
     deck: &DeckPsd,
     duration_s: f64,
     what: PsdPoint,
-) -> Result<(Vec<OutputReport>, Stat, Vec<String>), crate::response::ResponseError> {
+) -> Result<(Vec<OutputResponse>, Stat, Vec<String>, PsdEngine), crate::response::ResponseError> {
     let mut warnings = Vec::new();
     let opts = PsdOptions {
         grid: GridOptions { coverage: project.coverage, ..GridOptions::default() },
@@ -151,24 +128,10 @@ pub fn psd_outputs(
     };
     let mut outs = Vec::with_capacity(basis.outputs.len());
     for (o, ov) in basis.outputs.iter().zip(overlaps) {
-        let r = summarize(&engine, o, duration_s, MaxOf::AbsY, None, ov)?;
-        outs.push(OutputReport {
-            name: r.name,
-            unit: r.unit,
-            rms: Stat::finite_or(r.rms, "non-finite σ"),
-            mean: Stat::finite_or(r.mean, "non-finite mean"),
-            nu0_hz: r.nu0_hz,
-            davenport: DavenportReport {
-                max_of: r.davenport.max_of,
-                peak_factor: r.davenport.peak_factor,
-                peak_factor_std: r.davenport.peak_factor_std,
-                expected_max: r.davenport.expected_max,
-            },
-            rsm: RsmReport::NotApplicable { not_applicable: PSD_NO_RSM.into() },
-            overlap_percent: r.overlap_percent,
-        });
+        let rsm = RsmResult::NotApplicable { not_applicable: PSD_NO_RSM.into() };
+        outs.push(summarize(&engine, o, duration_s, MaxOf::AbsY, rsm, ov)?);
     }
-    Ok((outs, total, warnings))
+    Ok((outs, total, warnings, engine))
 }
 
 /// The damping ratio of each mode of `basis` under the project's `[damping]` (computed once
@@ -190,7 +153,7 @@ pub fn response_stage(
     exc: &ExcitationResult,
     limits: &[Option<f64>],
     xi: &[f64],
-) -> Result<CaseResult, ProjectError> {
+) -> Result<CaseOutcome, ProjectError> {
     if xi.len() != basis.len() {
         return Err(ProjectError::analysis(format!(
             "case \"{}\": {} damping ratios for {} modes",
@@ -208,22 +171,15 @@ pub fn response_stage(
         )));
     }
     let analysis = |e: AnalysisFault| ProjectError::analysis(e).within(format!("case \"{}\"", case.name));
-    let modes = basis
-        .omega
-        .iter()
-        .zip(xi)
-        .enumerate()
-        .map(|(i, (w, x))| ModeReport { mode: i + 1, f_hz: w / (2.0 * std::f64::consts::PI), xi: *x })
-        .collect();
     let mut warnings = exc.summary.warnings.clone();
     let coverage = project.coverage;
-    let (outputs, overlap_percent) = match &exc.excitation {
+    let (outputs, overlap_percent, engine) = match &exc.excitation {
         Excitation::Psd(deck) => {
             let duration_s = exc.summary.duration_h.unwrap_or(0.0) * 3600.0;
-            let (outs, total, w) = psd_outputs(project, basis, xi, deck, duration_s, PsdPoint::CASE)
+            let (outs, total, w, engine) = psd_outputs(project, basis, xi, deck, duration_s, PsdPoint::CASE)
                 .map_err(|e| analysis(e.into()))?;
             warnings.extend(w);
-            (outs, total)
+            (outs, total, Some(Arc::new(engine)))
         }
         Excitation::Amplitude(_) | Excitation::Design(_) => {
             let spectrum = match &exc.excitation {
@@ -248,43 +204,42 @@ pub fn response_stage(
                         warnings.push(w);
                     }
                 }
-                outs.push(OutputReport {
+                outs.push(OutputResponse {
                     name: o.name.clone(),
                     unit: o.quantity.unit(),
                     rms: na(),
                     mean: na(),
                     nu0_hz: na(),
-                    davenport: DavenportReport {
-                        max_of: MaxOf::AbsY,
-                        peak_factor: na(),
-                        peak_factor_std: na(),
-                        expected_max: na(),
-                    },
-                    rsm: RsmReport::Value(RsmSummary {
+                    peak_rate_hz: na(),
+                    irregularity: na(),
+                    vanmarcke_delta: na(),
+                    davenport: DavenportResult::not_applicable(MaxOf::AbsY, RSM_NO_PSD),
+                    rsm: RsmResult::Value(RsmSummary {
                         srss: r.combined.srss,
                         cqc: r.combined.cqc,
                         abs: r.combined.abs,
                     }),
                     overlap_percent: Stat::na("response-spectrum case: the overlap needs a PSD"),
+                    dynamic_amplification: na(),
                 });
             }
-            (outs, Stat::na("response-spectrum case: the overlap needs a PSD"))
+            (outs, Stat::na("response-spectrum case: the overlap needs a PSD"), None)
         }
     };
     let critical = critical_ranking(&outputs, limits, matches!(exc.excitation, Excitation::Psd(_)));
-    Ok(CaseResult {
+    let result = CaseResult {
         name: case.name.clone(),
         excitation: exc.summary.clone(),
-        modes,
         overlap_percent,
         outputs,
         critical,
         warnings,
-    })
+    };
+    Ok(CaseOutcome { result, engine })
 }
 
 /// The critical-outputs ranking of a case's outputs (`crate::response::critical`).
-fn critical_ranking(outputs: &[OutputReport], limits: &[Option<f64>], psd: bool) -> CriticalRanking {
+fn critical_ranking(outputs: &[OutputResponse], limits: &[Option<f64>], psd: bool) -> CriticalRanking {
     let why = |s: &Stat| match s {
         Stat::Value(v) => Ok(*v),
         Stat::NotApplicable { not_applicable } => Err(not_applicable.clone()),
@@ -299,8 +254,8 @@ fn critical_ranking(outputs: &[OutputReport], limits: &[Option<f64>], psd: bool)
                 why(&o.davenport.expected_max)
             } else {
                 match &o.rsm {
-                    RsmReport::Value(r) => Ok(r.cqc),
-                    RsmReport::NotApplicable { not_applicable } => Err(not_applicable.clone()),
+                    RsmResult::Value(r) => Ok(r.cqc),
+                    RsmResult::NotApplicable { not_applicable } => Err(not_applicable.clone()),
                 }
             },
             limit: limits.get(i).copied().flatten(),
