@@ -46,7 +46,7 @@ pub fn all_figures(
 ) -> Vec<(String, Result<Figure, PlotError>)> {
     let mut out = vec![("modal-mass".to_string(), modal_mass(cx))];
     let a = &cx.run.artefacts;
-    let modes = a.imported.as_ref().map_or(a.analysis.modes.len(), |m| m.len());
+    let modes = a.modes.len();
     for m in 0..modes.min(MODE_SHAPES_DRAWN) {
         out.push((format!("mode-shape-{}", m + 1), mode_shape(cx, m, View::Iso)));
     }

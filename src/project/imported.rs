@@ -22,7 +22,6 @@ use crate::input::SourceFile;
 use crate::modal::imported::{OutputRequest, ParticipationSource, Requested};
 use crate::modal::{ImportedModes, ModalBasis};
 use crate::model::Model;
-use crate::modes::ModalAnalysis;
 
 /// Where the modes of a run came from, for `deckspec run` and the workbench.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -64,10 +63,6 @@ pub struct ImportedFront {
     /// The model named with the file, or an empty model.
     pub model: Arc<Model>,
     pub has_model: bool,
-    /// No assembly and no solve stand behind imported modes: an analysis without DOFs or
-    /// modes (nothing to draw), with the file's total masses, the reference point and the
-    /// import's diagnostics as its warnings.
-    pub analysis: Arc<ModalAnalysis>,
     /// Every file read (what the watcher watches).
     pub files: ModelFiles,
     pub from: ModesFrom,
@@ -182,13 +177,11 @@ impl ImportCache {
             },
             model: spec.model.as_ref().map(|m| m.display().to_string()),
         };
-        let analysis = Arc::new(no_analysis(project, &modes)?);
         let front = ImportedFront {
             key,
             modes: Arc::new(modes),
             has_model: model.is_some(),
             model: model.unwrap_or_default(),
-            analysis,
             files,
             from,
         };
@@ -224,31 +217,6 @@ impl ImportCache {
         self.model = Some((path.to_path_buf(), read.files, Arc::clone(&m)));
         Ok(m)
     }
-}
-
-/// The analysis standing for imported modes (see [`ImportedFront::analysis`]).
-fn no_analysis(project: &Project, modes: &ImportedModes) -> Result<ModalAnalysis, ProjectError> {
-    let topology = crate::assembly::Topology::empty().map_err(input)?;
-    let system = topology.assemble_values(&[]).map_err(input)?;
-    let set = crate::eigen::ModeSet {
-        lambda: Vec::new(),
-        phi: faer::Mat::zeros(0, 0),
-        residual: Vec::new(),
-        m_orthogonality: 0.0,
-        rigid: 0,
-        notes: Vec::new(),
-        stats: crate::eigen::EigenStats::default(),
-    };
-    Ok(ModalAnalysis {
-        topology,
-        system,
-        modes: set,
-        participation: Vec::new(),
-        total_mass: modes.total_mass.unwrap_or([0.0; 6]),
-        reference: project.model.base_point_m.or(modes.reference_point).unwrap_or([0.0; 3]),
-        warnings: modes.diagnostics.clone(),
-        timing: crate::modes::Timing::default(),
-    })
 }
 
 /// The basis stage on imported modes: the [`ModalBasis`] of every `[[output]]` (named as a

@@ -16,7 +16,16 @@ use super::cancel::{Cancel, RunStop};
 use super::file::{CaseSpec, Project};
 use super::key::{hash_parts, json_bytes, parse_key};
 use super::longterm::{LongTermResult, long_term_sets};
-use super::result::{Artefacts, CheckReport, ModeReport, ModelSummary, ModesSource, RUN_SCHEMA, RunResult};
+use super::result::{
+    Artefacts, CheckReport, ModeReport, ModelSummary, ModesArtefact, ModesSource, RUN_SCHEMA, RunResult,
+};
+
+/// What a run's basis stands on: modes solved here (or cached) with their analysis, or the
+/// import stage's modes (the basis stage of each is its own).
+enum Standing<'a> {
+    Solved(Arc<crate::modes::ModalAnalysis>),
+    Imported(&'a super::imported::ImportedFront),
+}
 use super::stage::excitation::{ExcitationResult, case_files, read, show};
 use super::stage::parse::ModelFiles;
 use super::stage::response::CaseResult;
@@ -193,7 +202,7 @@ impl Pipeline {
         let (mut warnings, mesh_quality) = if let Some(f) = self.import(project)? {
             // imported modes: the import's checks and the outputs the file must supply
             super::imported::basis_stage(project, &f)?;
-            (f.analysis.warnings.iter().map(ToString::to_string).collect(), None)
+            (f.modes.messages(), None)
         } else {
             let (model, _, mut warnings) = self.parsed(project, &mut t)?;
             // The shells' mesh quality (VERIFICATION B7), as a run would meet it: an error stops.
@@ -347,12 +356,19 @@ impl Pipeline {
         cancel.check()?;
         let excitations = self.excitations(project, &cases, &mut t)?;
         cancel.check()?;
-        let (analysis, modes_key, source) = match &imported {
-            Some(f) => (Arc::clone(&f.analysis), f.key.clone(), ModesSource::Imported),
-            None => self.modal(project, &model, &parse_key, &mut notices, &mut t)?,
+        // The modes the basis stands on: solved (or cached) with their analysis, or imported.
+        let (solved, modes_key, source) = if let Some(f) = &imported {
+            (Standing::Imported(f), f.key.clone(), ModesSource::Imported)
+        } else {
+            let (a, key, source) = self.modal(project, &model, &parse_key, &mut notices, &mut t)?;
+            (Standing::Solved(a), key, source)
+        };
+        let modes = match &solved {
+            Standing::Solved(a) => ModesArtefact::Solved(Arc::clone(a)),
+            Standing::Imported(f) => ModesArtefact::Imported(Arc::clone(&f.modes)),
         };
         cancel.check()?;
-        warnings.extend(analysis.warnings.iter().map(ToString::to_string));
+        warnings.extend(modes.warnings());
 
         let outputs = json_bytes(&project.outputs);
         let basis_key = hash_parts(&[modes_key.as_bytes(), &outputs]);
@@ -362,9 +378,9 @@ impl Pipeline {
             }
             _ => {
                 let t0 = Instant::now();
-                let (b, l) = match &imported {
-                    Some(f) => super::imported::basis_stage(project, f)?,
-                    None => basis_stage(project, &model, &analysis)?,
+                let (b, l) = match &solved {
+                    Standing::Solved(a) => basis_stage(project, &model, a)?,
+                    Standing::Imported(f) => super::imported::basis_stage(project, f)?,
                 };
                 let (b, l) = (Arc::new(b), Arc::new(l));
                 t.basis_s = t0.elapsed().as_secs_f64();
@@ -524,11 +540,11 @@ impl Pipeline {
                     None => model.nodes.len(),
                 },
                 elements: model.elements.len(),
-                free_dofs: analysis.system.n(),
+                free_dofs: modes.free_dofs(),
                 modes: basis.len(),
                 modes_source: source,
-                reference_point_m: analysis.reference,
-                total_mass_kg: analysis.total_mass[0].max(analysis.total_mass[1]).max(analysis.total_mass[2]),
+                reference_point_m: basis.reference_point,
+                total_mass_kg: basis.total_mass[0].max(basis.total_mass[1]).max(basis.total_mass[2]),
                 modes_from: imported.as_ref().map(|f| f.from.clone()),
             },
             modes: ModeReport::table(&basis, &xi),
@@ -543,10 +559,9 @@ impl Pipeline {
                 engines,
                 xi,
                 model,
-                analysis,
+                modes,
                 basis,
                 excitations: excitations.into_iter().map(|(_, e)| e).collect(),
-                imported: imported.as_ref().map(|f| Arc::clone(&f.modes)),
             },
         })
     }

@@ -96,13 +96,76 @@ pub struct RunResult {
     pub artefacts: Artefacts,
 }
 
+/// The modes behind a run's basis.
+#[derive(Debug, Clone)]
+pub enum ModesArtefact {
+    /// Solved here or loaded from the mode cache (and checked against K and M): the modal
+    /// analysis with its assembly (K, M, the DOF map) and mode shapes.
+    Solved(Arc<ModalAnalysis>),
+    /// Read from another code's file (`[model] basis`): the file's modes with its node table.
+    /// No assembly stands behind them.
+    Imported(Arc<crate::modal::ImportedModes>),
+}
+
+impl ModesArtefact {
+    /// Number of modes (imported: the flexible modes kept).
+    pub fn len(&self) -> usize {
+        match self {
+            Self::Solved(a) => a.modes.len(),
+            Self::Imported(m) => m.len(),
+        }
+    }
+
+    /// True without modes.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The modal analysis, for modes deckspec solved.
+    pub fn solved(&self) -> Option<&ModalAnalysis> {
+        match self {
+            Self::Solved(a) => Some(a),
+            Self::Imported(_) => None,
+        }
+    }
+
+    /// The imported modes.
+    pub fn imported(&self) -> Option<&crate::modal::ImportedModes> {
+        match self {
+            Self::Solved(_) => None,
+            Self::Imported(m) => Some(m),
+        }
+    }
+
+    /// The warnings and notes of the modes' source: the model's, the assembly's and the
+    /// solve's, or the import's.
+    pub fn warnings(&self) -> Vec<String> {
+        match self {
+            Self::Solved(a) => a.warnings.iter().map(ToString::to_string).collect(),
+            Self::Imported(m) => m.messages(),
+        }
+    }
+
+    /// Free DOFs of the assembled system (0 for imported modes: none was assembled).
+    pub fn free_dofs(&self) -> usize {
+        self.solved().map_or(0, |a| a.system.n())
+    }
+
+    /// Supported (fixed) DOFs of the assembled system (0 for imported modes).
+    pub fn supported_dofs(&self) -> usize {
+        self.solved().map_or(0, |a| a.topology.dofs.supported.len())
+    }
+}
+
 /// The computed artefacts behind a [`RunResult`]: shared, immutable stage results that the
 /// figure builders and the workbench read (curves are derived from these, never recomputed
 /// from files).
 #[derive(Debug, Clone)]
 pub struct Artefacts {
+    /// The model solved, or the one named beside imported modes (empty without one).
     pub model: Arc<Model>,
-    pub analysis: Arc<ModalAnalysis>,
+    /// The modes: solved (with their analysis) or imported (with the file's node table).
+    pub modes: ModesArtefact,
     /// Flexible modes and the `[[output]]` coefficients.
     pub basis: Arc<ModalBasis>,
     /// The excitation of each case of [`RunResult::cases`], in the same order.
@@ -114,9 +177,6 @@ pub struct Artefacts {
     pub engines: Vec<Option<Arc<crate::response::psd::PsdEngine>>>,
     /// Damping ratio of each mode of `basis`.
     pub xi: Vec<f64>,
-    /// Imported modes (`[model] basis`): the file's modes with its node table (the
-    /// workbench and the mode-shape figures draw them; `analysis` has no modes then).
-    pub imported: Option<Arc<crate::modal::ImportedModes>>,
 }
 
 /// Two artefact sets are equal when they give the same numbers: same basis, damping and

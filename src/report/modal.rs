@@ -6,6 +6,7 @@ use crate::plot::{
     Annotation, AnnotationKind, Bar, Dash, Figure, FigureKind, Marker, Panel, PlotError, Scale, Series,
     SeriesKind, palette,
 };
+use crate::project::result::ModesArtefact;
 use std::collections::HashMap;
 
 use crate::modal::ImportedModes;
@@ -289,48 +290,55 @@ pub const MODE_SHAPE_AMPLITUDE: f64 = 0.1;
 pub fn mode_shape(cx: &FigureContext, mode: usize, view: View) -> Result<Figure, PlotError> {
     let a = &cx.run.artefacts;
     // imported modes: the file's node table ([`imported_geometry`])
-    let (xyz, u, edges, supports, notes, f_hz) = if let Some(im) = &a.imported {
-        if mode >= im.len() {
-            return Err(PlotError::Invalid(format!("mode {}: the run has {} mode(s)", mode + 1, im.len())));
-        }
-        let with = (!a.model.nodes.is_empty()).then_some(&*a.model);
-        let g = imported_geometry(im, with).map_err(PlotError::NotApplicable)?;
-        let u = g.shapes.get(mode).cloned().unwrap_or_default();
-        (g.nodes, u, g.edges, g.supports, g.notes, im.frequency_hz(mode))
-    } else {
-        let model = &a.model;
-        let an = &a.analysis;
-        if mode >= an.modes.len() {
-            return Err(PlotError::Invalid(format!(
-                "mode {}: the run has {} mode(s)",
-                mode + 1,
-                an.modes.len()
-            )));
-        }
-        let dof = |n: usize, k: usize| {
-            an.topology.free_index(n, crate::model::Dof::ALL[k]).map_or(0.0, |i| an.modes.phi[(i, mode)])
-        };
-        let u: Vec<[f64; 3]> = (0..model.nodes.len()).map(|n| [dof(n, 0), dof(n, 1), dof(n, 2)]).collect();
-        let mut edges: Vec<(usize, usize)> = Vec::new();
-        for el in &model.elements {
-            let k = el.kind.node_count().min(el.nodes.len());
-            match k {
-                2 => edges.push((el.nodes[0], el.nodes[1])),
-                3 | 4 => edges.extend((0..k).map(|i| (el.nodes[i], el.nodes[(i + 1) % k]))),
-                _ => {}
+    let (xyz, u, edges, supports, notes, f_hz) = match &a.modes {
+        ModesArtefact::Imported(im) => {
+            if mode >= im.len() {
+                return Err(PlotError::Invalid(format!(
+                    "mode {}: the run has {} mode(s)",
+                    mode + 1,
+                    im.len()
+                )));
             }
+            let with = (!a.model.nodes.is_empty()).then_some(&*a.model);
+            let g = imported_geometry(im, with).map_err(PlotError::NotApplicable)?;
+            let u = g.shapes.get(mode).cloned().unwrap_or_default();
+            (g.nodes, u, g.edges, g.supports, g.notes, im.frequency_hz(mode))
         }
-        edges.sort_unstable_by_key(|&(a, b)| (a.min(b), a.max(b)));
-        edges.dedup_by_key(|&mut (a, b)| (a.min(b), a.max(b)));
-        let supports = model.supports.iter().map(|s| s.node).collect();
-        (
-            model.nodes.iter().map(|n| n.xyz).collect::<Vec<_>>(),
-            u,
-            edges,
-            supports,
-            Vec::new(),
-            an.frequency_hz(mode),
-        )
+        ModesArtefact::Solved(an) => {
+            let model = &a.model;
+            if mode >= an.modes.len() {
+                return Err(PlotError::Invalid(format!(
+                    "mode {}: the run has {} mode(s)",
+                    mode + 1,
+                    an.modes.len()
+                )));
+            }
+            let dof = |n: usize, k: usize| {
+                an.topology.free_index(n, crate::model::Dof::ALL[k]).map_or(0.0, |i| an.modes.phi[(i, mode)])
+            };
+            let u: Vec<[f64; 3]> =
+                (0..model.nodes.len()).map(|n| [dof(n, 0), dof(n, 1), dof(n, 2)]).collect();
+            let mut edges: Vec<(usize, usize)> = Vec::new();
+            for el in &model.elements {
+                let k = el.kind.node_count().min(el.nodes.len());
+                match k {
+                    2 => edges.push((el.nodes[0], el.nodes[1])),
+                    3 | 4 => edges.extend((0..k).map(|i| (el.nodes[i], el.nodes[(i + 1) % k]))),
+                    _ => {}
+                }
+            }
+            edges.sort_unstable_by_key(|&(a, b)| (a.min(b), a.max(b)));
+            edges.dedup_by_key(|&mut (a, b)| (a.min(b), a.max(b)));
+            let supports = model.supports.iter().map(|s| s.node).collect();
+            (
+                model.nodes.iter().map(|n| n.xyz).collect::<Vec<_>>(),
+                u,
+                edges,
+                supports,
+                Vec::new(),
+                an.frequency_hz(mode),
+            )
+        }
     };
     let umax = u.iter().map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()).fold(0.0, f64::max);
     let size = extent(&xyz);

@@ -43,7 +43,7 @@ fn run_and_modes_take_the_same_default_base_point() {
     // The same point gives the same rigid-body mass about it (rotations included) and the
     // same participation: the two commands describe one base. Same model, same solver: equal
     // to rounding (1e-9 relative).
-    let run = &r.artefacts.analysis;
+    let run = r.artefacts.modes.solved().expect("solved modes");
     for k in 0..6 {
         let (a, b) = (run.total_mass[k], modes.total_mass[k]);
         assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "direction {k}: run {a}, modes {b}");

@@ -204,7 +204,7 @@ fn round_trip_of(src: &Path, name: &str, with_model: bool, sweeps: bool) {
     let model_file = src.join(if name == "tutorial-mast" { "mast.inp" } else { "crane.inp" });
     deckspec::input::modal::export_basis(
         &native.artefacts.model,
-        &native.artefacts.analysis,
+        native.artefacts.modes.solved().expect("solved modes"),
         &model_file,
         &NodeSelection::All,
         &basis,

@@ -53,12 +53,13 @@ fn shell_stress_outputs_are_the_stress_operator_on_the_modes() {
     assert!(names.contains(&"strip element 3 top txy"), "{names:?}");
     // The same coefficients as the library operator on the flexible modes.
     let e = a.model.elements.iter().position(|e| e.id.0 == 1).unwrap();
-    let lib = deckspec::outputs::shell_stresses(&a.model, &a.analysis, e).unwrap();
+    let analysis = a.modes.solved().expect("solved modes");
+    let lib = deckspec::outputs::shell_stresses(&a.model, analysis, e).unwrap();
     for (k, l) in lib.iter().enumerate() {
         let o = &a.basis.outputs[k];
         assert_eq!(o.modal.len(), a.basis.len());
         for (j, c) in o.modal.iter().enumerate() {
-            let want = l.modal[a.analysis.modes.rigid + j];
+            let want = l.modal[analysis.modes.rigid + j];
             assert!((c - want).abs() <= 1e-12 * want.abs().max(1.0), "{}: mode {j}: {c} vs {want}", o.name);
         }
     }

@@ -86,7 +86,7 @@ fn b577_model_regenerates_has_a_clean_mesh_and_its_mass() {
 fn assert_links_move_rigidly(crane: &Crane, r: &RunResult, project: &str) {
     let links = crane.build().expect("valid preset").links;
     let model = &r.artefacts.model;
-    let an = &r.artefacts.analysis;
+    let an = r.artefacts.modes.solved().expect("solved modes");
     assert_eq!(an.modes.rigid, 0, "{project}: a mechanism (rigid-body mode) in the model");
     assert!(an.frequency_hz(0) > 0.1, "{project}: f1 = {} Hz", an.frequency_hz(0));
     let index: HashMap<u64, usize> = model.nodes.iter().enumerate().map(|(i, n)| (n.id.0, i)).collect();

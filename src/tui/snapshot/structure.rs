@@ -5,19 +5,22 @@ use std::f64::consts::PI;
 
 use super::{ModeRow, ModelView, RunResult, Wireframe};
 use crate::model::{Dof, ElementType};
+use crate::project::result::ModesArtefact;
 use crate::report;
 
 fn wireframe(result: &RunResult) -> Wireframe {
     let model = &result.artefacts.model;
-    let analysis = &result.artefacts.analysis;
-    if let Some(imported) = &result.artefacts.imported {
-        // imported modes: the file's node table (coordinates from the model where it has none)
-        let with = (!model.nodes.is_empty()).then_some(&**model);
-        return match report::imported_geometry(imported, with) {
-            Ok(g) => framed(g.nodes, g.edges, g.points, g.shapes, g.notes),
-            Err(why) => framed(Vec::new(), Vec::new(), Vec::new(), Vec::new(), vec![why]),
-        };
-    }
+    let analysis = match &result.artefacts.modes {
+        ModesArtefact::Solved(a) => a,
+        ModesArtefact::Imported(imported) => {
+            // imported modes: the file's node table (coordinates from the model where it has none)
+            let with = (!model.nodes.is_empty()).then_some(&**model);
+            return match report::imported_geometry(imported, with) {
+                Ok(g) => framed(g.nodes, g.edges, g.points, g.shapes, g.notes),
+                Err(why) => framed(Vec::new(), Vec::new(), Vec::new(), Vec::new(), vec![why]),
+            };
+        }
+    };
     let nodes: Vec<[f64; 3]> = model.nodes.iter().map(|n| n.xyz).collect();
     let (edges, points) = report::element_edges(model);
     let phi = &analysis.modes.phi;
@@ -72,7 +75,7 @@ fn framed(
 
 pub(super) fn model_view(result: &RunResult) -> ModelView {
     let model = &result.artefacts.model;
-    let analysis = &result.artefacts.analysis;
+    let modes = &result.artefacts.modes;
     let kinds = [
         ElementType::B31,
         ElementType::B33,
@@ -104,11 +107,11 @@ pub(super) fn model_view(result: &RunResult) -> ModelView {
         nodes: result.model.nodes,
         elements,
         free_dofs: result.model.free_dofs,
-        total_mass: analysis.total_mass,
+        total_mass: result.artefacts.basis.total_mass,
         reference_point_m: result.model.reference_point_m,
         supported_nodes: supported.len(),
-        fixed_dofs: analysis.topology.dofs.supported.len(),
-        warnings: analysis.warnings.iter().map(ToString::to_string).collect(),
+        fixed_dofs: modes.supported_dofs(),
+        warnings: modes.warnings(),
         wire: wireframe(result),
         modes_from: result.model.modes_from.clone(),
     }
