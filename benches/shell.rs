@@ -138,10 +138,17 @@ fn main() -> anyhow::Result<()> {
     // DECKSPEC_SHELL_SUBSPACE caps the Krylov basis (thick restarts beyond it; issue #21 lever 3).
     let subspace =
         std::env::var("DECKSPEC_SHELL_SUBSPACE").ok().and_then(|s| s.parse().ok()).or(defaults.subspace);
-    let opts =
-        ModalOptions { eigen: EigenOptions { modes: 30, block, tol, subspace, ..defaults }, reference: None };
+    // DECKSPEC_SHELL_EXTRA: Ritz pairs kept at a thick restart beyond the 30 (lever 3);
+    // DECKSPEC_SHELL_OVERLAP=0 makes the Sturm check after the Lanczos run (lever 4's A/B).
+    let restart_extra =
+        std::env::var("DECKSPEC_SHELL_EXTRA").ok().and_then(|s| s.parse().ok()).or(defaults.restart_extra);
+    let sturm_overlap = std::env::var("DECKSPEC_SHELL_OVERLAP").map_or(defaults.sturm_overlap, |v| v != "0");
+    let opts = ModalOptions {
+        eigen: EigenOptions { modes: 30, block, tol, subspace, restart_extra, sturm_overlap, ..defaults },
+        reference: None,
+    };
     let (mut totals, mut assemble, mut factor, mut solve, mut eig) = (vec![], vec![], vec![], vec![], vec![]);
-    let (mut op, mut orth, mut ritz) = (vec![], vec![], vec![]);
+    let (mut op, mut orth, mut ritz, mut sturm) = (vec![], vec![], vec![], vec![]);
     let mut last = None;
     for _ in 0..runs.max(1) {
         let t = Instant::now();
@@ -154,6 +161,7 @@ fn main() -> anyhow::Result<()> {
         op.push(a.modes.stats.op_s);
         orth.push(a.modes.stats.orth_s);
         ritz.push(a.modes.stats.ritz_s);
+        sturm.push(a.modes.stats.sturm_s);
         last = Some(a);
     }
     let a = last.ok_or_else(|| anyhow::anyhow!("no run"))?;
@@ -177,7 +185,9 @@ fn main() -> anyhow::Result<()> {
     println!(
         "medians over {} runs: elements + assembly {:.3} s, factor {:.3} s, Lanczos {:.3} s (block solves {:.3} s, \
          orthogonalisation {:.3} s, Rayleigh–Ritz and restarts {:.3} s); {} block solves ({} with a second \
-         Gram–Schmidt pass), {} restarts, tolerance {tol:.0e}, subspace {subspace:?}",
+         Gram–Schmidt pass, {} vectors), {} restarts, tolerance {tol:.0e}, subspace {subspace:?}, restart extra \
+         {restart_extra:?}; Sturm check {:.3} s (waited for; overlapped with the Lanczos run: {sturm_overlap}, \
+         decided by the count made ahead: {})",
         totals.len(),
         median(assemble),
         median(factor),
@@ -187,7 +197,10 @@ fn main() -> anyhow::Result<()> {
         median(ritz),
         a.modes.stats.block_solves,
         a.modes.stats.second_passes,
-        a.modes.stats.restarts
+        a.modes.stats.block_solves * block,
+        a.modes.stats.restarts,
+        median(sturm),
+        a.modes.stats.sturm_ahead
     );
     let eig_only = median(eig);
     println!(

@@ -76,9 +76,20 @@ pub struct EigenOptions {
     /// every block, so most solves stop short of it); `None` = max(6·modes + 4·block,
     /// modes + 8·block), held below ~1.5 GB of basis storage.
     pub subspace: Option<usize>,
+    /// Ritz pairs kept at a thick restart beyond the `modes` wanted (issue #21, lever 3);
+    /// `None`: one block. Matters only when the basis fills before the wanted pairs converge
+    /// (a [`Self::subspace`] below what they need).
+    pub restart_extra: Option<usize>,
     /// Check with an LDLᵀ inertia count that no eigenvalue was missed (one more
     /// factorisation).
     pub sturm_check: bool,
+    /// Make that factorisation on a second thread while the Lanczos run converges its last
+    /// pairs, at a τ from the highest wanted Ritz value as soon as that is close (issue #21,
+    /// lever 4); `false` (the default): after the run, as before. The check proves the same
+    /// either way. Off by default: on the 2-core bench host the Lanczos run slowed by more
+    /// than the hidden check (shell column at load 3.8: whole analysis 1.21 / 1.57 s min /
+    /// median after the run, 1.61 / 1.67 s ahead; `assets/manual/solver.md`).
+    pub sturm_overlap: bool,
     /// What the sparse solve may allocate: a solve whose estimate ([`memory::estimate`], from
     /// the symbolic factor) exceeds it is refused before the numeric factorisation.
     pub memory_limit: MemoryLimit,
@@ -96,7 +107,9 @@ impl Default for EigenOptions {
             tol: DEFAULT_TOL,
             dense_limit: 240,
             subspace: None,
+            restart_extra: None,
             sturm_check: true,
+            sturm_overlap: false,
             memory_limit: MemoryLimit::Detect,
             band: None,
         }
@@ -281,8 +294,36 @@ pub fn solve_with_progress(
             }
             None => (0, wanted, None),
         };
-        let (mut lambda, mut phi, mut stats) =
-            match lanczos::solve(sys, symbolic, shift, total, opts, progress) {
+        // Lever 4 of issue #21 (an option, off by default): the Sturm check's LDLᵀ of K − τM
+        // runs on a second thread as soon as the Lanczos run knows the highest wanted
+        // eigenvalue well (its Ritz value is an upper bound of the final one), overlapping the
+        // Lanczos tail; the final check then uses that count when it proves the same thing
+        // ([`no_mode_missed`]). Only where the second factor fits beside the basis (the memory
+        // estimate counts them one after the other).
+        let ahead_allowed = opts.sturm_check
+            && opts.sturm_overlap
+            && std::thread::available_parallelism().is_ok_and(|p| p.get() >= 2)
+            && available.as_ref().is_none_or(|(bytes, _)| {
+                let e = memory::estimate(sys, symbolic, total, opts);
+                e.total_bytes + e.factor_bytes + e.matrices_bytes / 2 <= *bytes
+            });
+        let (solved, ahead) = std::thread::scope(|scope| {
+            let mut ahead: Option<(f64, std::thread::ScopedJoinHandle<'_, SturmCount>)> = None;
+            let mut start = |top: f64| {
+                if ahead_allowed && ahead.is_none() {
+                    // 1e-9 above the τ of that Ritz value: the final one can come out an ulp
+                    // above it (measured on the shell bench: 4.921821247305862e5 ahead,
+                    // 4.9218212473058706e5 after), well inside the check's 1e-6 margin
+                    let tau = sturm_tau(top, sturm_floor);
+                    let tau = tau + 1e-9 * tau.abs();
+                    let job = move || sturm::count_below(sys, symbolic, tau);
+                    // no thread to be had: the check is made after the run, as without overlap
+                    if let Ok(handle) = std::thread::Builder::new().spawn_scoped(scope, job) {
+                        ahead = Some((tau, handle));
+                    }
+                }
+            };
+            let solved = match lanczos::solve(sys, symbolic, shift, total, opts, progress, &mut start) {
                 // With rigid-body modes at λ = 0 and the lowest flexible one far above |σ| (a
                 // free solid: λ₁ ~ 1e5 against σ = −1), the shift-inverted spectrum spans
                 // 1/|σ| … 1/λ₁ and the flexible Ritz pairs stall above the rounding floor of
@@ -297,10 +338,18 @@ pub fn solve_with_progress(
                         "the Lanczos run at σ = {shift:e} rad²/s² converged {converged} of {total} modes; \
                      solved again at σ = {retry:.3e} rad²/s²"
                     ));
-                    lanczos::solve(sys, symbolic, retry, total, opts, progress)?
+                    lanczos::solve(sys, symbolic, retry, total, opts, progress, &mut start)
                 }
-                other => other?,
+                other => other,
             };
+            let t_wait = std::time::Instant::now();
+            let ahead = ahead.map(|(tau, handle)| {
+                let count = handle.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
+                (tau, count, t_wait.elapsed().as_secs_f64())
+            });
+            (solved, ahead)
+        });
+        let (mut lambda, mut phi, mut stats) = solved?;
         stats.band = report;
         stats.factor_s += symbolic_s;
         if let Some(r) = stats.floor_residual {
@@ -314,13 +363,22 @@ pub fn solve_with_progress(
         let t_sturm = std::time::Instant::now();
         if opts.sturm_check {
             progress(&EigenProgress::SturmCheck);
-            if !no_mode_missed(sys, symbolic, &lambda, sturm_floor)? {
+            // a count that failed (an error, a pivot breakdown) decides nothing: made again
+            let early = ahead.as_ref().and_then(|(tau, count, _)| match count {
+                Ok(Some(c)) => Some((*tau, *c)),
+                _ => None,
+            });
+            let (made, decided_early) = no_mode_missed(sys, symbolic, &lambda, sturm_floor, early)?;
+            stats.sturm_ahead = decided_early;
+            if !made {
                 notes.push("the Sturm check of missed modes could not be made (LDLᵀ pivot breakdown)".into());
             }
         } else {
             notes.push("the Sturm check of missed modes was switched off".into());
         }
-        stats.sturm_s = t_sturm.elapsed().as_secs_f64();
+        // the time this thread waited for the Sturm check: the join of the one run ahead (if
+        // any) and what was counted after the run
+        stats.sturm_s = t_sturm.elapsed().as_secs_f64() + ahead.as_ref().map_or(0.0, |a| a.2);
         if below > 0 {
             let kept = lambda.len().saturating_sub(below);
             phi = phi.subcols(below.min(lambda.len()), kept).to_owned();
@@ -355,25 +413,48 @@ pub fn solve_with_progress(
     Ok(modes)
 }
 
+/// What [`sturm::count_below`] returns.
+type SturmCount = Result<Option<usize>, EigenError>;
+
+/// The τ of the Sturm check for the highest returned eigenvalue `top`: just above it (a
+/// relative 1e-6, never less than 1e-6 of the rounding floor of zero eigenvalues).
+fn sturm_tau(top: f64, rigid_limit: f64) -> f64 {
+    top + 1e-6 * top.abs().max(rigid_limit) + 1e-9
+}
+
 /// Sturm check: nothing below the highest returned eigenvalue was missed. An LDLᵀ inertia
-/// count of K − τM, τ just above the highest of `lambda` (ascending), must not exceed the
-/// number returned. `Ok(false)` when the count could not be made (pivot breakdown).
+/// count of K − τM, τ just above the highest of `lambda` (ascending, [`sturm_tau`]), must not
+/// exceed the number returned. Returns (whether the check was made, whether `early` decided
+/// it): `made` is false when the count could not be made (pivot breakdown).
+///
+/// `early` is a count made before (during the Lanczos run, at τₑ from a Ritz value then): the
+/// number of eigenvalues below τ cannot decrease with τ, so when τ ≤ τₑ and that count is at
+/// most the number returned, so is the count at τ, and the check holds without another
+/// factorisation. In every other case (τ > τₑ, or more eigenvalues below τₑ than returned, so
+/// that only the count at τ itself can tell) K − τM is factorised and counted as before.
 fn no_mode_missed(
     sys: &SystemMatrices,
     symbolic: &Symbolic,
     lambda: &[f64],
     rigid_limit: f64,
-) -> Result<bool, EigenError> {
-    let Some(&top) = lambda.last() else { return Ok(true) };
-    let tau = top + 1e-6 * top.abs().max(rigid_limit) + 1e-9;
+    early: Option<(f64, usize)>,
+) -> Result<(bool, bool), EigenError> {
+    let Some(&top) = lambda.last() else { return Ok((true, false)) };
+    let tau = sturm_tau(top, rigid_limit);
+    if let Some((tau_early, count)) = early
+        && tau <= tau_early
+        && count <= lambda.len()
+    {
+        return Ok((true, true));
+    }
     match sturm::count_below(sys, symbolic, tau)? {
         Some(count) if count > lambda.len() => Err(EigenError::MissedModes {
             found: lambda.len(),
             count,
             limit_hz: tau.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
         }),
-        Some(_) => Ok(true),
-        None => Ok(false),
+        Some(_) => Ok((true, false)),
+        None => Ok((false, false)),
     }
 }
 
@@ -431,13 +512,58 @@ mod tests {
         let sys = diagonal_system(300);
         let symbolic = Symbolic::new(&sys).expect("analysis");
         // All of 1, 2, 3, 4 returned: nothing missed.
-        assert_eq!(no_mode_missed(&sys, &symbolic, &[1.0, 2.0, 3.0, 4.0], 1e-9), Ok(true));
+        assert_eq!(no_mode_missed(&sys, &symbolic, &[1.0, 2.0, 3.0, 4.0], 1e-9, None), Ok((true, false)));
         // 3 left out: K − τM (τ = 4 + 4e-6 + 1e-9) has 4 negative pivots for 3 modes returned;
         // the limit √τ/2π = 0.318310 Hz.
-        let err = no_mode_missed(&sys, &symbolic, &[1.0, 2.0, 4.0], 1e-9).expect_err("missed");
+        let err = no_mode_missed(&sys, &symbolic, &[1.0, 2.0, 4.0], 1e-9, None).expect_err("missed");
         assert_eq!(
             err.to_string(),
             "the eigen solver missed modes: 3 modes returned below 0.318310 Hz, but K − τM has 4 negative pivots"
         );
+    }
+
+    #[test]
+    fn a_count_made_ahead_decides_only_what_it_proves() {
+        let sys = diagonal_system(300);
+        let symbolic = Symbolic::new(&sys).expect("analysis");
+        let lambda = [1.0, 2.0, 3.0, 4.0];
+        let tau = sturm_tau(4.0, 1e-9);
+        // A count of 4 at a τₑ at or above τ: at most 4 below τ, decided without a factorisation.
+        assert_eq!(no_mode_missed(&sys, &symbolic, &lambda, 1e-9, Some((tau, 4))), Ok((true, true)));
+        assert_eq!(no_mode_missed(&sys, &symbolic, &lambda, 1e-9, Some((4.5, 4))), Ok((true, true)));
+        // τₑ below τ proves nothing about (τₑ, τ): counted again at τ (4, made, not ahead).
+        assert_eq!(no_mode_missed(&sys, &symbolic, &lambda, 1e-9, Some((3.999, 3))), Ok((true, false)));
+        // More below τₑ than returned (here 5 below 5.5, an eigenvalue between τ and τₑ): only
+        // the count at τ can tell, and it holds.
+        assert_eq!(no_mode_missed(&sys, &symbolic, &lambda, 1e-9, Some((5.5, 5))), Ok((true, false)));
+        // With 3 left out, a count ahead above the returned number does not hide the miss: the
+        // same message as without it.
+        let err =
+            no_mode_missed(&sys, &symbolic, &[1.0, 2.0, 4.0], 1e-9, Some((tau, 4))).expect_err("missed");
+        assert_eq!(
+            err.to_string(),
+            "the eigen solver missed modes: 3 modes returned below 0.318310 Hz, but K − τM has 4 negative pivots"
+        );
+    }
+
+    #[test]
+    fn the_sturm_check_made_ahead_leaves_the_modes_bit_for_bit_and_decides_the_check() {
+        // 400 DOFs (sparse path), eigenvalues 1..400: the count at the τ of the highest Ritz
+        // value, made on a second thread during the run, decides the check; the modes are the
+        // same to the last bit as with the check made after the run (the overlap only moves
+        // the inertia count in time).
+        let sys = diagonal_system(400);
+        let base = EigenOptions { modes: 12, memory_limit: MemoryLimit::Off, ..EigenOptions::default() };
+        let ahead = solve(&sys, &EigenOptions { sturm_overlap: true, ..base.clone() }).expect("overlapped");
+        let after = solve(&sys, &EigenOptions { sturm_overlap: false, ..base }).expect("sequential");
+        assert_eq!(ahead.lambda, after.lambda);
+        assert_eq!(ahead.phi, after.phi);
+        assert_eq!(ahead.stats.block_solves, after.stats.block_solves);
+        assert!(!after.stats.sturm_ahead);
+        let two_cores = std::thread::available_parallelism().is_ok_and(|p| p.get() >= 2);
+        assert_eq!(ahead.stats.sturm_ahead, two_cores);
+        for (j, l) in ahead.lambda.iter().enumerate() {
+            assert!((l - (j + 1) as f64).abs() <= 1e-9 * (j + 1) as f64, "{j}: {l}");
+        }
     }
 }

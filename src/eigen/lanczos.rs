@@ -20,7 +20,8 @@ pub struct EigenStats {
     pub factor_s: f64,
     /// Lanczos iterations and Rayleigh–Ritz (s).
     pub solve_s: f64,
-    /// Sturm (inertia) check (s).
+    /// Sturm (inertia) check (s): the time the solve waited for it after the Lanczos run
+    /// (near zero when it was made ahead, [`Self::sturm_ahead`]).
     pub sturm_s: f64,
     /// Block solves with the factor.
     pub block_solves: usize,
@@ -47,6 +48,9 @@ pub struct EigenStats {
     pub floor_residual: Option<f64>,
     /// The band of wanted eigenvalues and what it left out, when the solve had one.
     pub band: Option<super::BandReport>,
+    /// Whether the Sturm count made on a second thread during the Lanczos run decided the
+    /// check ([`EigenOptions::sturm_overlap`]); `false` when it was made after the run.
+    pub sturm_ahead: bool,
 }
 
 /// Ritz residuals ‖Op u − θu‖ / (|θ|‖u‖) are computed explicitly, so they cannot fall below
@@ -57,6 +61,14 @@ pub struct EigenStats {
 /// residual (|δλ|/λ ≲ (‖r‖/gap)², i.e. ≈ 1e-16 here) and its shape error first order (≈ 1e-8).
 pub const FLOOR_TOL: f64 = 1e-8;
 
+/// The highest wanted Ritz pair is taken as known for the Sturm check made ahead
+/// ([`EigenOptions::sturm_overlap`]) once its residual estimate is at most this (relative):
+/// its eigenvalue is then within about (1e-7)²·θ/gap of the final one, inside the check's 1e-6
+/// margin even for a nearly double pair, and a Ritz value of the growing (or thickly
+/// restarted) basis only falls towards the eigenvalue, so the τ made from it is never below
+/// the final one up to rounding (for which the caller leaves room).
+const STURM_AHEAD_RESIDUAL: f64 = 1e-7;
+
 /// Lowest `nev` eigenpairs by shift-invert block Lanczos.
 ///
 /// The basis grows block by block. After each new block the Ritz pairs of the basis
@@ -65,7 +77,9 @@ pub const FLOOR_TOL: f64 = 1e-8;
 /// normalisation), so the M-norm of the residual of a Ritz pair (θ, y) is
 /// ‖Z y_last‖_M = (y_lastᵀ G y_last)^½ with G = ZᵀMZ the new block's Gram matrix. Only when
 /// these estimates all meet the tolerance are the residuals computed explicitly; the
-/// explicit ones decide. A full basis restarts thickly.
+/// explicit ones decide. A full basis restarts thickly. `top_known` is called (once) with the
+/// Ritz value λ of the highest wanted pair when its residual estimate first falls below
+/// [`STURM_AHEAD_RESIDUAL`].
 pub(super) fn solve(
     sys: &SystemMatrices,
     symbolic: &Symbolic,
@@ -73,6 +87,7 @@ pub(super) fn solve(
     nev: usize,
     opts: &EigenOptions,
     progress: &dyn Fn(&EigenProgress),
+    top_known: &mut dyn FnMut(f64),
 ) -> Result<(Vec<f64>, Mat<f64>, EigenStats), EigenError> {
     faer::set_global_parallelism(Par::Seq);
     let n = sys.n();
@@ -117,13 +132,15 @@ pub(super) fn solve(
     // Relative Ritz residuals of the wanted pairs at the previous explicit check.
     let mut previous_ratios: Vec<f64> = Vec::new();
     // Ritz vectors of the wanted pairs and the restart block, their M and Op images.
-    let kr_max = (nev + b).min(cap);
+    let kr_max = (nev + restart_extra(opts)).min(cap);
     let mut ritz =
         RitzWork { u: Mat::zeros(n, kr_max), mu: Mat::zeros(n, kr_max), wu: Mat::zeros(n, kr_max) };
     // Basis length below which no explicit check is repeated after one that failed.
     let mut next_explicit = 0;
     // Pairs found converged by the last explicit check (for the progress reports).
     let mut converged_so_far = 0;
+    // Whether `top_known` was called.
+    let mut top_told = false;
     loop {
         // Expand: orthogonalise `block`, append it, apply Op to it.
         while basis.len < cap {
@@ -147,7 +164,7 @@ pub(super) fn solve(
                 let tr = Instant::now();
                 let rr = rayleigh_ritz(&h, prev);
                 let last = prev - block.ncols();
-                let estimates_pass = (0..nev).all(|j| {
+                let estimate = |j: usize| {
                     let y = |i: usize| rr.vectors[(last + i, j)];
                     let mut q = 0.0;
                     for i in 0..g.nrows() {
@@ -155,8 +172,13 @@ pub(super) fn solve(
                             q += y(i) * g[(i, k)] * y(k);
                         }
                     }
-                    q.max(0.0).sqrt() <= opts.tol * rr.theta[j].abs()
-                });
+                    q.max(0.0).sqrt()
+                };
+                if !top_told && estimate(nev - 1) <= STURM_AHEAD_RESIDUAL * rr.theta[nev - 1].abs() {
+                    top_told = true;
+                    top_known(shift + 1.0 / rr.theta[nev - 1]);
+                }
+                let estimates_pass = (0..nev).all(|j| estimate(j) <= opts.tol * rr.theta[j].abs());
                 let outcome = estimates_pass.then(|| {
                     explicit_check(
                         &mass,
@@ -238,7 +260,7 @@ pub(super) fn solve(
         // Op images (θu + r), and continue the Krylov space from the residual block of the
         // first unconverged ones.
         let kr = kr_max.min(m);
-        let keep = (nev + b).min(m - b);
+        let keep = (nev + restart_extra(opts)).min(m - b);
         let y = rr.selected(keep);
         gemm(ritz.mu.subcols_mut(0, keep), basis.mv.subcols(0, m), y);
         let r = &ritz.wu;
@@ -448,7 +470,13 @@ pub(super) fn workspace(n: usize, nev: usize, opts: &EigenOptions) -> (usize, us
     let b = opts.block.max(2);
     let cap = opts.subspace.unwrap_or(default_subspace(nev, b, n)).max(nev + 2 * b).min(n);
     let cap_limit = (cap + 4 * b).min(max_columns(n).max(cap)).min(n);
-    (cap_limit, (nev + b).min(cap))
+    (cap_limit, (nev + restart_extra(opts)).min(cap))
+}
+
+/// Ritz pairs kept at a thick restart beyond the wanted ones ([`EigenOptions::restart_extra`]):
+/// one block by default.
+fn restart_extra(opts: &EigenOptions) -> usize {
+    opts.restart_extra.unwrap_or(opts.block.max(2))
 }
 
 /// Basis columns that keep the three n × cap arrays (V, MV, Op V) below about 1.5 GB.

@@ -34,7 +34,8 @@ pub struct MemoryEstimate {
     /// The shifted matrix and the compressed M handed to the factorisation and the solve.
     pub matrices_bytes: u64,
     /// Peak: all of the above (the Sturm check's second factor comes after the basis is freed
-    /// and is smaller than factor + basis).
+    /// and is smaller than factor + basis; it is made beside the basis, on a second thread
+    /// during the Lanczos run, only where the limit also holds factor + matrices once more).
     pub total_bytes: u64,
 }
 
