@@ -86,9 +86,11 @@ pub struct EigenOptions {
     /// Make that factorisation on a second thread while the Lanczos run converges its last
     /// pairs, at a τ from the highest wanted Ritz value as soon as that is close (issue #21,
     /// lever 4); `false` (the default): after the run, as before. The check proves the same
-    /// either way. Off by default: on the 2-core bench host the Lanczos run slowed by more
-    /// than the hidden check (shell column at load 3.8: whole analysis 1.21 / 1.57 s min /
-    /// median after the run, 1.61 / 1.67 s ahead; `assets/manual/solver.md`).
+    /// either way; while it runs, the block solves keep to one thread (so with it on, the
+    /// modes of models above 4,000 DOFs can differ at the rounding of the solves). Off by
+    /// default: on the 2-core bench host the Lanczos run slowed by as much as the hidden check
+    /// or more (shell column, whole analysis min / median: 2.21 / 2.86 s after the run,
+    /// 2.60 / 2.83 s ahead; `assets/manual/solver.md`).
     pub sturm_overlap: bool,
     /// What the sparse solve may allocate: a solve whose estimate ([`memory::estimate`], from
     /// the symbolic factor) exceeds it is refused before the numeric factorisation.
@@ -307,6 +309,8 @@ pub fn solve_with_progress(
                 let e = memory::estimate(sys, symbolic, total, opts);
                 e.total_bytes + e.factor_bytes + e.matrices_bytes / 2 <= *bytes
             });
+        // set while the count made ahead runs: the block solves then keep to one thread
+        let busy = std::sync::atomic::AtomicBool::new(false);
         let (solved, ahead) = std::thread::scope(|scope| {
             let mut ahead: Option<(f64, std::thread::ScopedJoinHandle<'_, SturmCount>)> = None;
             let mut start = |top: f64| {
@@ -316,14 +320,22 @@ pub fn solve_with_progress(
                     // 4.9218212473058706e5 after), well inside the check's 1e-6 margin
                     let tau = sturm_tau(top, sturm_floor);
                     let tau = tau + 1e-9 * tau.abs();
-                    let job = move || sturm::count_below(sys, symbolic, tau);
+                    let busy = &busy;
+                    let job = move || {
+                        let count = sturm::count_below(sys, symbolic, tau);
+                        busy.store(false, std::sync::atomic::Ordering::Relaxed);
+                        count
+                    };
+                    busy.store(true, std::sync::atomic::Ordering::Relaxed);
                     // no thread to be had: the check is made after the run, as without overlap
-                    if let Ok(handle) = std::thread::Builder::new().spawn_scoped(scope, job) {
-                        ahead = Some((tau, handle));
+                    match std::thread::Builder::new().spawn_scoped(scope, job) {
+                        Ok(handle) => ahead = Some((tau, handle)),
+                        Err(_) => busy.store(false, std::sync::atomic::Ordering::Relaxed),
                     }
                 }
             };
-            let solved = match lanczos::solve(sys, symbolic, shift, total, opts, progress, &mut start) {
+            let solved = match lanczos::solve(sys, symbolic, shift, total, opts, progress, &mut start, &busy)
+            {
                 // With rigid-body modes at λ = 0 and the lowest flexible one far above |σ| (a
                 // free solid: λ₁ ~ 1e5 against σ = −1), the shift-inverted spectrum spans
                 // 1/|σ| … 1/λ₁ and the flexible Ritz pairs stall above the rounding floor of
@@ -338,7 +350,7 @@ pub fn solve_with_progress(
                         "the Lanczos run at σ = {shift:e} rad²/s² converged {converged} of {total} modes; \
                      solved again at σ = {retry:.3e} rad²/s²"
                     ));
-                    lanczos::solve(sys, symbolic, retry, total, opts, progress, &mut start)
+                    lanczos::solve(sys, symbolic, retry, total, opts, progress, &mut start, &busy)
                 }
                 other => other,
             };
@@ -548,10 +560,10 @@ mod tests {
 
     #[test]
     fn the_sturm_check_made_ahead_leaves_the_modes_bit_for_bit_and_decides_the_check() {
-        // 400 DOFs (sparse path), eigenvalues 1..400: the count at the τ of the highest Ritz
-        // value, made on a second thread during the run, decides the check; the modes are the
-        // same to the last bit as with the check made after the run (the overlap only moves
-        // the inertia count in time).
+        // 400 DOFs (sparse path, below the 4,000 of the two-thread block solves), eigenvalues
+        // 1..400: the count at the τ of the highest Ritz value, made on a second thread during
+        // the run, decides the check; the modes are the same to the last bit as with the check
+        // made after the run (the overlap only moves the inertia count in time).
         let sys = diagonal_system(400);
         let base = EigenOptions { modes: 12, memory_limit: MemoryLimit::Off, ..EigenOptions::default() };
         let ahead = solve(&sys, &EigenOptions { sturm_overlap: true, ..base.clone() }).expect("overlapped");

@@ -240,6 +240,8 @@ pub(super) struct Factor<'a> {
     cols: usize,
     /// Whether blocks are solved as two halves on two threads (see [`Self::solve_in_place`]).
     split: bool,
+    /// The split is held off (another thread of the solve has the second core).
+    held: bool,
 }
 
 /// Fewest DOFs at which a block solve is split over two threads (a thread costs tens of
@@ -269,7 +271,13 @@ impl<'a> Factor<'a> {
         let empty = || MemBuffer::new(faer::dyn_stack::StackReq::empty());
         let split =
             sym.nrows() >= SPLIT_MIN_DOFS && std::thread::available_parallelism().is_ok_and(|p| p.get() >= 2);
-        Ok(Self { symbolic, values, mem: [empty(), empty()], cols: 0, split })
+        Ok(Self { symbolic, values, mem: [empty(), empty()], cols: 0, split, held: false })
+    }
+
+    /// Holds the two-thread split of the block solves off (`true`) or allows it again: while
+    /// the Sturm count made ahead has the second core (issue #21, lever 4).
+    pub(super) fn hold_split(&mut self, held: bool) {
+        self.held = held;
     }
 
     /// rhs ← (K − σM)⁻¹ rhs.
@@ -283,7 +291,7 @@ impl<'a> Factor<'a> {
     pub(super) fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) -> Result<(), EigenError> {
         let sym = &self.symbolic.inner;
         let k = rhs.ncols();
-        let split = self.split && k >= 2;
+        let split = self.split && !self.held && k >= 2;
         let first = if split { k - k / 2 } else { k };
         if first > self.cols {
             // the second workspace only where a second thread will use it

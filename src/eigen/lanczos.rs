@@ -79,7 +79,9 @@ const STURM_AHEAD_RESIDUAL: f64 = 1e-7;
 /// these estimates all meet the tolerance are the residuals computed explicitly; the
 /// explicit ones decide. A full basis restarts thickly. `top_known` is called (once) with the
 /// Ritz value λ of the highest wanted pair when its residual estimate first falls below
-/// [`STURM_AHEAD_RESIDUAL`].
+/// [`STURM_AHEAD_RESIDUAL`]; while `second_core_busy` is set (the count that call started is
+/// running), the block solves keep to this thread.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn solve(
     sys: &SystemMatrices,
     symbolic: &Symbolic,
@@ -88,6 +90,7 @@ pub(super) fn solve(
     opts: &EigenOptions,
     progress: &dyn Fn(&EigenProgress),
     top_known: &mut dyn FnMut(f64),
+    second_core_busy: &std::sync::atomic::AtomicBool,
 ) -> Result<(Vec<f64>, Mat<f64>, EigenStats), EigenError> {
     faer::set_global_parallelism(Par::Seq);
     let n = sys.n();
@@ -209,6 +212,7 @@ pub(super) fn solve(
             // Op V = (K − σM)⁻¹ (M V), with M V already stored beside V
             let mut z = basis.mv.subcols(start, added).to_owned();
             let ts = Instant::now();
+            llt.hold_split(second_core_busy.load(std::sync::atomic::Ordering::Relaxed));
             llt.solve_in_place(z.as_mut())?;
             stats.op_s += ts.elapsed().as_secs_f64();
             stats.block_solves += 1;
