@@ -97,16 +97,5 @@ pub fn load(dir: &Path, key: &str) -> Result<ModeSet, CacheMiss> {
 /// edit leaves a file under a new key). Returns how many were removed; I/O errors on single
 /// files are skipped (a stale file is harmless, only disk space).
 pub fn prune(dir: &Path, keep: usize) -> usize {
-    let Ok(entries) = std::fs::read_dir(dir) else { return 0 };
-    let mut files: Vec<(std::time::SystemTime, PathBuf)> = entries
-        .filter_map(Result::ok)
-        .filter(|e| {
-            let name = e.file_name();
-            let name = name.to_string_lossy();
-            name.starts_with("modes-") && name.ends_with(".bin")
-        })
-        .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
-        .collect();
-    files.sort_by_key(|f| std::cmp::Reverse(f.0));
-    files.iter().skip(keep).filter(|(_, p)| std::fs::remove_file(p).is_ok()).count()
+    framed::prune_files(dir, "modes-", keep)
 }

@@ -2,7 +2,7 @@
 //! payload, payload; written atomically.
 
 use std::io::{Read as _, Write as _};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use super::wire::{CacheMiss, Reader};
 
@@ -70,4 +70,22 @@ pub(super) fn read_framed(
         return Err(CacheMiss::Corrupt("checksum mismatch".into()));
     }
     Ok(payload)
+}
+
+/// Removes all but the `keep` most recently modified `{prefix}*.bin` files in `dir` (the mode
+/// cache and the result cache prune through this). Returns how many were removed; errors on
+/// single files are skipped (a stale file only takes disk space).
+pub(super) fn prune_files(dir: &Path, prefix: &str, keep: usize) -> usize {
+    let Ok(entries) = std::fs::read_dir(dir) else { return 0 };
+    let mut files: Vec<(std::time::SystemTime, PathBuf)> = entries
+        .filter_map(Result::ok)
+        .filter(|e| {
+            let name = e.file_name();
+            let name = name.to_string_lossy();
+            name.starts_with(prefix) && name.ends_with(".bin")
+        })
+        .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
+        .collect();
+    files.sort_by_key(|f| std::cmp::Reverse(f.0));
+    files.iter().skip(keep).filter(|(_, p)| std::fs::remove_file(p).is_ok()).count()
 }

@@ -105,18 +105,7 @@ pub(super) fn load<T: Wire>(dir: &Path, kind: Kind, key: &str) -> Result<T, Cach
 /// refreshes its file's time, so the files of the sweeps in use stay). Returns how many were
 /// removed; errors on single files are skipped (a stale file only takes disk space).
 pub fn prune(dir: &Path, kind: Kind, keep: usize) -> usize {
-    let Ok(entries) = std::fs::read_dir(dir) else { return 0 };
-    let mut files: Vec<(std::time::SystemTime, PathBuf)> = entries
-        .filter_map(Result::ok)
-        .filter(|e| {
-            let name = e.file_name();
-            let name = name.to_string_lossy();
-            name.starts_with(kind.prefix()) && name.ends_with(".bin")
-        })
-        .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
-        .collect();
-    files.sort_by_key(|f| std::cmp::Reverse(f.0));
-    files.iter().skip(keep).filter(|(_, p)| std::fs::remove_file(p).is_ok()).count()
+    super::framed::prune_files(dir, kind.prefix(), keep)
 }
 
 /// A stage's result through the disk cache `dir` (`None`: no disk cache): loaded when the
