@@ -23,6 +23,7 @@
 //! - stresses: the six components σxx σyy σzz τxy τxz τyz (Pa, global axes, the CalculiX
 //!   order S11 S22 S33 S12 S13 S23) at the element centroid, [`stress_operator`].
 
+pub mod faces;
 pub mod gauss;
 pub mod shape;
 
