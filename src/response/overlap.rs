@@ -288,16 +288,31 @@ pub fn output_overlaps(
     let pe = excitation_density_with(&wts, deck, grid).ok_or_else(|| no_variance(direction))?;
     let v = basis.len();
     let integ: Vec<f64> = (0..v).map(|r| h_abs2_integral(basis.omega[r], xi[r])).collect();
-    let hs: Vec<Vec<Complex64>> =
-        grid.omega.iter().map(|&w| (0..v).map(|r| h(basis.omega[r], xi[r], w)).collect()).collect();
+    // H_ρ(ω_j) mode by mode, real and imaginary parts apart (structure of arrays), so that
+    // the loops below run along the grid, where the compiler vectorises them. Each grid point
+    // still sees the same operations in the same order as a point-by-point loop
+    // (Σ_ρ in ascending ρ, then Σ_a Σ_b), so every figure is the same to the bit.
+    let n = grid.len();
+    let mut h_re = vec![0.0; v * n];
+    let mut h_im = vec![0.0; v * n];
+    for r in 0..v {
+        for (j, &w) in grid.omega.iter().enumerate() {
+            let z = h(basis.omega[r], xi[r], w);
+            h_re[r * n + j] = z.re;
+            h_im[r * n + j] = z.im;
+        }
+    }
     // K_ρσ = Γ_ρᵀ W Γ_σ (symmetric).
     let k: Vec<f64> = (0..v)
         .flat_map(|r| (0..v).map(move |q| (r, q)))
         .map(|(r, q)| wts.white_form(&basis.participation[r], &basis.participation[q]))
         .collect();
     let dirs = &wts.directions;
-    let mut out = Vec::with_capacity(outputs.len());
-    for output in outputs {
+    // First the outputs that have a density (a displacement-type output that responds to the
+    // excited directions), with the area of their white-noise density.
+    let mut out: Vec<Stat> = Vec::with_capacity(outputs.len());
+    let mut active: Vec<(usize, f64)> = Vec::new();
+    for (oi, output) in outputs.iter().enumerate() {
         if output.derivative != 0 {
             out.push(acceleration_na());
             continue;
@@ -317,28 +332,56 @@ pub fn output_overlaps(
             out.push(Stat::na("the output does not respond to the excited directions"));
             continue;
         }
-        let py: Vec<f64> = hs
-            .iter()
-            .map(|hs| {
-                // T_a = Σ_ρ c_ρ Γ_ρa H_ρ; p_y ∝ Re(Tᵀ W T̄).
-                let mut t = [Complex64::new(0.0, 0.0); 6];
-                for (r, hr) in hs.iter().enumerate() {
-                    if c[r] != 0.0 {
-                        for &a in dirs {
-                            t[a] += hr * (c[r] * basis.participation[r][a]);
-                        }
+        out.push(Stat::Value(f64::NAN)); // set below from its density
+        active.push((oi, area));
+    }
+    // Their densities, a tile of grid points at a time for all of them (the tile of H stays in
+    // cache): T_a(ω_j) = Σ_ρ c_ρ Γ_ρa H_ρ(ω_j), ρ ascending; p_y ∝ Re(Tᵀ W T̄).
+    const TILE: usize = 512;
+    let nd = dirs.len();
+    let mut pys = vec![vec![0.0; n]; active.len()];
+    let (mut t_re, mut t_im) = (vec![0.0; nd * TILE], vec![0.0; nd * TILE]);
+    for start in (0..n).step_by(TILE) {
+        let m = TILE.min(n - start);
+        for (&(oi, _), py) in active.iter().zip(&mut pys) {
+            let c = &outputs[oi].modal;
+            t_re.fill(0.0);
+            t_im.fill(0.0);
+            for r in 0..v {
+                if c[r] == 0.0 {
+                    continue;
+                }
+                let hr = &h_re[r * n + start..r * n + start + m];
+                let hi = &h_im[r * n + start..r * n + start + m];
+                for (ai, &a) in dirs.iter().enumerate() {
+                    let g = c[r] * basis.participation[r][a];
+                    let tr = &mut t_re[ai * TILE..ai * TILE + m];
+                    let ti = &mut t_im[ai * TILE..ai * TILE + m];
+                    for j in 0..m {
+                        tr[j] += hr[j] * g;
+                        ti[j] += hi[j] * g;
                     }
                 }
-                let mut s = 0.0;
-                for &a in dirs {
-                    for &b in dirs {
-                        s += wts.white[a][b] * (t[a] * t[b].conj()).re;
+            }
+            let py = &mut py[start..start + m];
+            for (ai, &a) in dirs.iter().enumerate() {
+                for (bi, &b) in dirs.iter().enumerate() {
+                    let wab = wts.white[a][b];
+                    let (ar, aim) = (&t_re[ai * TILE..ai * TILE + m], &t_im[ai * TILE..ai * TILE + m]);
+                    let (br, bim) = (&t_re[bi * TILE..bi * TILE + m], &t_im[bi * TILE..bi * TILE + m]);
+                    for j in 0..m {
+                        // Re(t_a · conj(t_b)), written as num_complex multiplies by the conjugate.
+                        py[j] += wab * (ar[j] * br[j] - aim[j] * -bim[j]);
                     }
                 }
-                s.max(0.0) / area
-            })
-            .collect();
-        out.push(Stat::Value(100.0 * overlap_coefficient(grid, &py, &pe)));
+            }
+        }
+    }
+    for (&(oi, area), mut py) in active.iter().zip(pys) {
+        for p in &mut py {
+            *p = p.max(0.0) / area;
+        }
+        out[oi] = Stat::Value(100.0 * overlap_coefficient(grid, &py, &pe));
     }
     Ok(out)
 }
