@@ -31,6 +31,33 @@ pub struct ModalBasis {
     pub outputs: Vec<OutputCoefficients>,
 }
 
+/// One value per base direction, named as in the files and the JSON: x, y, z (translations)
+/// and rx, ry, rz (rotations about the base reference point). Units by use: participation
+/// factors (kg^½, kg^½·m), total masses (kg, kg·m²), base accelerations (m/s², rad/s²).
+/// Read with unknown fields refused (a misspelt direction in a basis file is an error).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Directions {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub rx: f64,
+    pub ry: f64,
+    pub rz: f64,
+}
+
+impl Directions {
+    /// From an `[x, y, z, rx, ry, rz]` array.
+    pub fn from_array(v: [f64; 6]) -> Self {
+        Self { x: v[0], y: v[1], z: v[2], rx: v[3], ry: v[4], rz: v[5] }
+    }
+
+    /// As an `[x, y, z, rx, ry, rz]` array.
+    pub fn to_array(self) -> [f64; 6] {
+        [self.x, self.y, self.z, self.rx, self.ry, self.rz]
+    }
+}
+
 /// Directions whose effective-mass sum below this fraction of the total draws a warning.
 pub const MASS_FRACTION_WARNING: f64 = 0.9;
 

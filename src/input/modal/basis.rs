@@ -10,34 +10,12 @@ use serde::{Deserialize, Serialize};
 
 use super::units::{Units, UnitsSpec};
 use crate::modal::imported::{ImportedMode, ImportedModes, NamedOutput, NodeTable, ParticipationSource};
-use crate::modal::{OutputCoefficients, Quantity};
+use crate::modal::{Directions, OutputCoefficients, Quantity};
 use crate::model::{Dof, Model, ModelError, SourceLoc};
 use crate::modes::ModalAnalysis;
 
 /// The schema name this version reads and writes.
 pub const SCHEMA: &str = "deckspec.basis/1";
-
-/// A value per base direction.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Directions {
-    pub x: f64,
-    pub y: f64,
-    pub z: f64,
-    pub rx: f64,
-    pub ry: f64,
-    pub rz: f64,
-}
-
-impl Directions {
-    fn from_array(a: [f64; 6]) -> Self {
-        Self { x: a[0], y: a[1], z: a[2], rx: a[3], ry: a[4], rz: a[5] }
-    }
-
-    fn to_array(self) -> [f64; 6] {
-        [self.x, self.y, self.z, self.rx, self.ry, self.rz]
-    }
-}
 
 /// Where the modes came from.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]

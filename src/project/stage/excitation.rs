@@ -16,31 +16,9 @@ use crate::excitation::tables::{
     LoadReport, parse_amplitude_spectrum, parse_deck_psd, parse_design_spectrum,
 };
 use crate::excitation::wave::WaveSpectrum;
+use crate::modal::Directions;
 use crate::project::file::{CaseKind, CaseSpec, Project, SpectrumName, VesselSpec};
 use crate::project::{ExcitationFault, ProjectError};
-
-/// One value per base direction (translations m/s², rotations rad/s²).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Directions {
-    pub x: f64,
-    pub y: f64,
-    pub z: f64,
-    pub rx: f64,
-    pub ry: f64,
-    pub rz: f64,
-}
-
-impl Directions {
-    /// From an `[x, y, z, rx, ry, rz]` array.
-    pub fn from_array(v: [f64; 6]) -> Self {
-        Self { x: v[0], y: v[1], z: v[2], rx: v[3], ry: v[4], rz: v[5] }
-    }
-
-    /// As an `[x, y, z, rx, ry, rz]` array.
-    pub fn to_array(self) -> [f64; 6] {
-        [self.x, self.y, self.z, self.rx, self.ry, self.rz]
-    }
-}
 
 /// Summary of a case's excitation.
 #[derive(Debug, Clone, PartialEq, Serialize)]
