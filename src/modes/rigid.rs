@@ -2,7 +2,7 @@
 //!
 //! A zero-energy motion of a linear model is, first of all, a rigid-body motion of a part of
 //! it that nothing holds. The **free parts** are the connected components of the model
-//! (nodes joined by elements of two or more nodes and by links); each can move as a rigid
+//! (nodes joined by elements of two or more nodes, by links and by constraint equations); each can move as a rigid
 //! body in the six ways u = t + θ × (x − c), restricted by what holds it:
 //! - supported DOFs (`*BOUNDARY`) and grounded springs (SPRING1) of its nodes: that DOF's
 //!   motion must vanish;
@@ -10,7 +10,9 @@
 //! - a truss or cable with pretension: its geometric stiffness resists any relative motion
 //!   across its axis (a hanging load is a pendulum, not a free body), which must vanish;
 //! - a TIE or PIN link between distinct points: the rotation may not move one against the
-//!   other.
+//!   other;
+//! - a constraint equation Σ c u = 0 (`*EQUATION`, a coupling, a `*TIE`): the motion must
+//!   satisfy it (a rigid motion satisfies a tie or a coupling exactly).
 //!
 //! The admissible motions of a part are the null space of those conditions (an SVD, with
 //! rotations scaled by the part's size so that every row is in metres). A mode's **rigid-body
@@ -89,6 +91,13 @@ pub fn rigid_content(
     for l in &model.links {
         for &d in l.dependents.iter().chain(l.rot_node.iter()) {
             union(&mut parent, l.master, d);
+        }
+    }
+    // A constraint equation (`*EQUATION`, a coupling, a `*TIE`) joins its nodes too: two
+    // meshes tied together are one part, whose rigid motions are the assembly's.
+    for eq in &model.equations {
+        for w in eq.terms.windows(2) {
+            union(&mut parent, w[0].0, w[1].0);
         }
     }
     let comp: Vec<usize> = (0..nn).map(|i| find(&mut parent, i)).collect();
@@ -208,6 +217,16 @@ pub fn rigid_content(
                 rows[p].push(SVector::<f64, 6>::from([0.0, 0.0, 0.0, row3[0], row3[1], row3[2]]));
             }
         }
+    }
+    // A constraint equation Σ c u = 0 holds the motions that do not satisfy it (a lever's
+    // 1, −2); a rigid motion satisfies a tie's or a coupling's exactly (a zero row).
+    for eq in &model.equations {
+        let Some(p) = eq.terms.first().and_then(|t| part_at(t.0)) else { continue };
+        let mut row = SVector::<f64, 6>::zeros();
+        for &(n, d, c) in &eq.terms {
+            row += scaled(&parts[p], n, d) * c;
+        }
+        rows[p].push(row);
     }
     for (p, part) in parts.iter_mut().enumerate() {
         part.motions = admissible(&rows[p]);

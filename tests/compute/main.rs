@@ -28,6 +28,7 @@ mod inp_parts;
 mod inp_reader;
 mod inp_solid;
 mod inp_spellings;
+mod inp_tie;
 mod longterm_fatigue;
 mod model_faults;
 mod modes_trust;

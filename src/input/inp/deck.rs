@@ -13,6 +13,7 @@ mod parts;
 mod raw;
 mod sections;
 mod steps;
+mod ties;
 
 use super::keywords::{self, Class};
 use super::lexer::{Card, DataLine, Field, Keyword, Lexer, normalise, squash};
@@ -61,6 +62,8 @@ enum Block {
     Collect(Keyword, Vec<DataLine>),
     /// `*INSTANCE`: its translation and rotation lines.
     Instance,
+    /// `*TIE`: its data line (slave surface, master surface).
+    Tie(RawTie),
 }
 
 /// The reading state of the first pass.
@@ -465,6 +468,7 @@ impl Reader {
                 };
                 self.block = Block::Coupling(RawCoupling { ref_node, surface, loc, kind, dofs: 0 });
             }
+            "TIE" => self.tie(&kw)?,
             "EQUATION" => {
                 check_params(&kw, &[], &[])?;
                 self.block = Block::Equation(None);

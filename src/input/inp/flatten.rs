@@ -266,6 +266,17 @@ fn copy(p: &Placed, deck: &mut Deck, front: &mut Vec<SetOp>) -> Result<(), Model
                 }
             }
         }
+        for f in &mut c.faces {
+            match &mut f.target {
+                Target::Id(id, loc) => {
+                    if !p.elements.contains(id) {
+                        return Err(p.missing("element", *id, loc, "*SURFACE"));
+                    }
+                    *id += p.offset;
+                }
+                Target::Set(name, _) => *name = p.name(name),
+            }
+        }
         deck.surfaces.push(c);
     }
     Ok(())
@@ -388,6 +399,9 @@ impl Names<'_> {
         for s in &mut deck.surfaces {
             for t in s.nodes.iter_mut().flatten() {
                 self.target(t, Kind::Node, "*SURFACE")?;
+            }
+            for f in &mut s.faces {
+                self.target(&mut f.target, Kind::Element, "*SURFACE")?;
             }
         }
         for c in &mut deck.couplings {

@@ -27,9 +27,6 @@ const PROCEDURE: &str = "procedure ignored: deckspec does its own dynamic analys
 const CONTACT_OPTION: &str =
     "contact and gap property: used only by contact, which deckspec refuses; ignored";
 const OPTIMISATION: &str = "design sensitivity and optimisation input does not change the modes; ignored";
-/// The warning of an element surface (`*SURFACE`, `TYPE=ELEMENT`, the default), not read.
-pub(crate) const ELEMENT_SURFACE: &str = "element surface: its users deckspec reads are loads (ignored) or refused (a *COUPLING on it \
-     too); ignored";
 const CONSTANTS: &str = "solver controls and physical constants do not change K or M; ignored";
 
 /// The keywords, by their spelling with blanks.
@@ -58,6 +55,7 @@ const KEYWORDS: &[(&str, Class)] = &[
     ("COUPLING", Class::Read),
     ("KINEMATIC", Class::Read),
     ("DISTRIBUTING", Class::Read),
+    ("TIE", Class::Read),
     ("BOUNDARY", Class::Read),
     ("INITIAL CONDITIONS", Class::Read),
     ("STEP", Class::Read),
@@ -192,7 +190,6 @@ const KEYWORDS: &[(&str, Class)] = &[
     ("EQUATIONF", Class::Refuse),
     ("KINEMATIC COUPLING", Class::Refuse),
     ("DISTRIBUTING COUPLING", Class::Refuse),
-    ("TIE", Class::Refuse),
     ("CONTACT PAIR", Class::Refuse),
     ("GAP", Class::Refuse),
     ("SYSTEM", Class::Refuse),

@@ -8,6 +8,8 @@ mod couplings;
 mod mesh;
 mod preload;
 mod properties;
+mod surfaces;
+mod ties;
 
 use std::collections::{HashMap, HashSet};
 
@@ -207,6 +209,7 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
     links(&deck, &node_map, &mut model)?;
     equations(&deck, &node_map, &mut model)?;
     couplings::couplings(&deck, &node_map, &mut model)?;
+    ties::ties(&deck, &node_map, &elem_map, &mut model)?;
     crate::assembly::dependencies(&model)?;
 
     model.modes_requested = deck.modes_requested.map(|(n, _)| n);

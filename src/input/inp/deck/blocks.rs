@@ -56,6 +56,7 @@ impl Reader {
             Block::Mpc => self.mpc(&line),
             Block::Equation(_) => self.equation(&line),
             Block::Surface => self.surface_line(&line),
+            Block::Tie(_) => self.tie_line(&line),
             Block::Coupling(c) => {
                 let entity = if c.kind == CouplingKind::Kinematic { "*KINEMATIC" } else { "*DISTRIBUTING" };
                 at_most(&line, 2, entity, "the first and the last DOF")?;
@@ -143,6 +144,16 @@ impl Reader {
                 }
             }
             Block::Collect(kw, lines) => self.collected(&kw, &lines)?,
+            Block::Tie(tie) => {
+                if tie.surfaces.is_none() {
+                    return Err(ModelError::new(
+                        Some(&tie.loc),
+                        Some("*TIE".into()),
+                        "no data line: a *TIE is followed by one line, the slave surface and the master surface",
+                    ));
+                }
+                self.deck.ties.push(tie);
+            }
             Block::Coupling(mut c) => {
                 if c.dofs == 0 {
                     c.dofs = 0b11_1111;

@@ -2,41 +2,70 @@
 //! and `*ELSET` members, `*BOUNDARY`, `*MPC`, `*INITIAL CONDITIONS, TYPE=STRESS`. Each reads
 //! its line to the last field: one it does not read is an error at that field.
 
-use super::super::keywords;
 use super::super::lexer::{DataLine, normalise};
 use super::super::lexer::{Keyword, squash};
 use super::super::values::{at_most, err_at, id, real, real_or};
 use super::{
-    Block, RawBoundary, RawElement, RawEquation, RawMpc, RawNode, RawStress, RawSurface, RawTerm, Reader,
-    SetEntry, SetOp, Target, check_params, dof, plural, target,
+    Block, RawBoundary, RawElement, RawEquation, RawFace, RawMpc, RawNode, RawStress, RawSurface, RawTerm,
+    Reader, SetEntry, SetOp, Target, check_params, dof, plural, target,
 };
 use crate::model::{Dof, ElementType, LinkKind, ModelError};
 
 impl Reader {
-    /// `*SURFACE`: a node surface (`TYPE=NODE`) is read for the couplings; an element surface
-    /// (the default type) is recorded by name (a coupling on it is refused) and skipped.
+    /// `*SURFACE`: a node surface (`TYPE=NODE`: nodes and node sets) or an element surface
+    /// (`TYPE=ELEMENT`, the default: element faces `S1` … `S6`), read for the couplings and
+    /// the ties.
     pub(super) fn surface(&mut self, kw: &Keyword) -> Result<(), ModelError> {
-        let node = kw.optional("TYPE").is_some_and(|t| squash(&t.text) == "NODE");
-        if !node {
-            if let Some(name) = kw.optional("NAME") {
-                let name = normalise(&name.text);
-                self.deck.surfaces.push(RawSurface { name, loc: kw.loc.clone(), nodes: None });
-            }
-            self.skip(kw, Some(keywords::ELEMENT_SURFACE));
-            return Ok(());
-        }
         // INTERNAL hides the surface in Abaqus/CAE.
         check_params(kw, &["NAME", "TYPE"], &["INTERNAL"])?;
+        let node = match kw.optional("TYPE") {
+            None => false,
+            Some(t) => match squash(&t.text).as_str() {
+                "NODE" => true,
+                "ELEMENT" => false,
+                _ => {
+                    return Err(err_at(
+                        t,
+                        &kw.entity(),
+                        format!("TYPE={} is not supported (read: NODE, ELEMENT)", t.text),
+                    ));
+                }
+            },
+        };
         let name = normalise(&kw.required("NAME")?.text);
-        self.deck.surfaces.push(RawSurface { name, loc: kw.loc.clone(), nodes: Some(Vec::new()) });
+        let nodes = node.then(Vec::new);
+        self.deck.surfaces.push(RawSurface { name, loc: kw.loc.clone(), nodes, faces: Vec::new() });
         self.block = Block::Surface;
         Ok(())
     }
 
-    /// A data line of a node surface: a node or node set, and an optional area factor (only
-    /// 1, the default, is read).
+    /// A data line of a surface: for a node surface a node or node set and an optional area
+    /// factor (only 1, the default, is read); for an element surface an element or element
+    /// set and a face label `S1` … `S6`.
     pub(super) fn surface_line(&mut self, line: &DataLine) -> Result<(), ModelError> {
         let entity = "*SURFACE";
+        let Some(surface) = self.deck.surfaces.last_mut() else { return Ok(()) };
+        let Some(list) = &mut surface.nodes else {
+            at_most(line, 2, entity, "an element or element set and its face label (S1 ... S6)")?;
+            let t = target(&line.fields[0], entity, "element or element set")?;
+            // The face label is checked where the surface is used: an element surface of
+            // shell faces (SPOS, SNEG) or edges that only loads use is harmless.
+            let (label, loc) = match line.fields.get(1).filter(|x| !x.text.is_empty()) {
+                Some(l) => (l.text.clone(), l.loc.clone()),
+                None => (String::new(), line.fields[0].loc.clone()),
+            };
+            let face = match squash(&label).as_str() {
+                "S1" => Some(1),
+                "S2" => Some(2),
+                "S3" => Some(3),
+                "S4" => Some(4),
+                "S5" => Some(5),
+                "S6" => Some(6),
+                _ => None,
+            };
+            surface.faces.push(RawFace { target: t, face, label, loc });
+            return Ok(());
+        };
         at_most(line, 2, entity, "a node or node set and its area factor")?;
         let t = target(&line.fields[0], entity, "node or node set")?;
         if let Some(a) = line.fields.get(1).filter(|x| !x.text.is_empty()) {
@@ -48,9 +77,7 @@ impl Reader {
                 ));
             }
         }
-        if let Some(RawSurface { nodes: Some(list), .. }) = self.deck.surfaces.last_mut() {
-            list.push(t);
-        }
+        list.push(t);
         Ok(())
     }
 

@@ -176,7 +176,19 @@ pub(crate) struct RawEquation {
     pub loc: SourceLoc,
 }
 
-/// `*SURFACE, NAME=`: a node surface's members, or an element surface (not read).
+/// One data line of an element surface: an element or element set and its face.
+#[derive(Clone)]
+pub(crate) struct RawFace {
+    pub target: Target,
+    /// The face number, 1 … 6 (`S1` … `S6`); `None` for another label (a shell's `SPOS`,
+    /// an edge, none), refused where the surface is used.
+    pub face: Option<u8>,
+    /// The label as written (empty when missing), and where (the element field when missing).
+    pub label: String,
+    pub loc: SourceLoc,
+}
+
+/// `*SURFACE, NAME=`: a node surface's members, or an element surface's faces.
 #[derive(Clone)]
 pub(crate) struct RawSurface {
     /// Upper-case name.
@@ -184,6 +196,22 @@ pub(crate) struct RawSurface {
     pub loc: SourceLoc,
     /// `TYPE=NODE`: the nodes and node sets; `None` for an element surface.
     pub nodes: Option<Vec<Target>>,
+    /// `TYPE=ELEMENT` (the default): the faces; empty for a node surface.
+    pub faces: Vec<RawFace>,
+}
+
+/// `*TIE, NAME=` with its data line: the slave surface's nodes follow the master surface's
+/// faces.
+pub(crate) struct RawTie {
+    /// As written.
+    pub name: String,
+    pub loc: SourceLoc,
+    /// `POSITION TOLERANCE=` (m); `None`: CalculiX's default.
+    pub tolerance: Option<f64>,
+    /// `ADJUST=YES` (the default): the tied slave nodes are moved onto the master surface.
+    pub adjust: bool,
+    /// The slave and master surface names (upper case); `None` until the data line is read.
+    pub surfaces: Option<(Field, Field)>,
 }
 
 /// How a `*COUPLING` ties its surface to the reference node.
@@ -224,6 +252,7 @@ pub(crate) struct Deck {
     pub equations: Vec<RawEquation>,
     pub surfaces: Vec<RawSurface>,
     pub couplings: Vec<RawCoupling>,
+    pub ties: Vec<RawTie>,
     pub modes_requested: Option<Located<usize>>,
     /// The band of the `*FREQUENCY` data line, when it gives bounds.
     pub frequency_band: Option<FrequencyBand>,
