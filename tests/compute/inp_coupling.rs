@@ -210,8 +210,12 @@ fn coupling_and_springa_refusals() {
             "bad.inp:51:32: *COUPLING: surface RS is not defined",
         ),
         (
+            ring("*SURFACE, NAME=RS\nE1, S1\n*COUPLING, REF NODE=1, SURFACE=RS\n*DISTRIBUTING\n"),
+            "bad.inp:53:32: *COUPLING: surface RS (at bad.inp:51:1) is an element surface (TYPE=ELEMENT, the default): a *DISTRIBUTING coupling on element faces is not supported yet (its weights on faces are not implemented); give its nodes as a *SURFACE, TYPE=NODE for uniform weights",
+        ),
+        (
             ring("*SURFACE, NAME=RS\nE1, S1\n*COUPLING, REF NODE=1, SURFACE=RS\n*KINEMATIC\n"),
-            "bad.inp:53:32: *COUPLING: surface RS (at bad.inp:51:1) is an element surface (TYPE=ELEMENT, the default): couplings on element faces are not supported yet; give its nodes as a *SURFACE, TYPE=NODE",
+            "bad.inp:52:1: *SURFACE: element set E1 is not defined",
         ),
         (
             ring(&format!("{SURFACE}*COUPLING, REF NODE=11, SURFACE=RS\n*KINEMATIC\n")),

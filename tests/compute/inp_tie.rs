@@ -510,3 +510,42 @@ fn a_tied_c3d8_cantilever_gives_calculix_frequencies() {
         );
     }
 }
+
+/// `*COUPLING` + `*KINEMATIC` on an element surface couples every node of its faces: a
+/// cantilever block whose end face (S4 of the last cells) carries a point mass through a
+/// kinematic coupling equals the same coupling on a node surface of the end face's nodes
+/// (the same equations, so to rounding: bound 1e-12 relative over six modes), and the mass
+/// lowers the first mode (the control that the coupling carries it: 112.65 Hz against
+/// 155.05 Hz without, asserted at least 5 % lower).
+#[test]
+fn a_kinematic_coupling_on_an_element_surface_couples_the_faces_nodes() {
+    let block = Block { kind: "C3D8", n0: 1, e0: 1, x: [0.0, 1.0], cells: [4, 2, 2] };
+    let mut base = String::from("*HEADING\ncoupled end mass\n");
+    block.write(&mut base, "EA");
+    base.push_str("*NODE\n99999, 1.1, 0.05, 0.075\n*ELEMENT, TYPE=MASS, ELSET=EM\n99999, 99999\n");
+    base.push_str("*MASS, ELSET=EM\n20.\n");
+    base.push_str("*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850.\n");
+    base.push_str("*SOLID SECTION, ELSET=EA, MATERIAL=STEEL\n*NSET, NSET=FIX\n");
+    let mut end = String::from("*SURFACE, NAME=END, TYPE=NODE\n");
+    for k in 0..=2 {
+        for j in 0..=2 {
+            writeln!(base, "{}", block.node(0, j, k)).expect("write");
+            writeln!(end, "{}", block.node(4, j, k)).expect("write");
+        }
+    }
+    base.push_str("*BOUNDARY\nFIX, 1, 3\n");
+    let mut faces = String::new();
+    block.surface(&mut faces, "END", 3, "S4");
+    let coupling = "*COUPLING, REF NODE=99999, SURFACE=END\n*KINEMATIC\n";
+    let hz = |surface: &str| {
+        let m = model(&format!("{base}{surface}{coupling}{FREQ}"));
+        let a = modal(&m, 6);
+        (0..6).map(|i| a.frequency_hz(i)).collect::<Vec<f64>>()
+    };
+    let (by_faces, by_nodes) = (hz(&faces), hz(&end));
+    for i in 0..6 {
+        assert!((by_faces[i] - by_nodes[i]).abs() < 1e-12 * by_nodes[i], "mode {}", i + 1);
+    }
+    let bare = cantilever_hz("C3D8", Some([4, 2, 2]), None, 1);
+    assert!(by_faces[0] < 0.95 * bare[0], "{} vs {}", by_faces[0], bare[0]);
+}

@@ -208,7 +208,7 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
 
     links(&deck, &node_map, &mut model)?;
     equations(&deck, &node_map, &mut model)?;
-    couplings::couplings(&deck, &node_map, &mut model)?;
+    couplings::couplings(&deck, &node_map, &elem_map, &mut model)?;
     ties::ties(&deck, &node_map, &elem_map, &mut model)?;
     crate::assembly::dependencies(&model)?;
 

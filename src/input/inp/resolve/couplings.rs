@@ -1,4 +1,5 @@
-//! `*COUPLING` on a node surface (`*SURFACE, TYPE=NODE`) as exact constraint equations
+//! `*COUPLING` on a node surface (`*SURFACE, TYPE=NODE`), or for `*KINEMATIC` on an element
+//! surface (every node of its faces), as exact constraint equations
 //! ([`Equation`], eliminated by `crate::assembly`; no penalty stiffness):
 //!
 //! - `*KINEMATIC`: every surface node follows the reference node r rigidly on the DOFs
@@ -10,12 +11,12 @@
 //!   node's selected DOFs dependent). It adds no stiffness: the reference node's loads and
 //!   inertia are spread to the surface nodes with forces and moments in equilibrium.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 
 use nalgebra::{DMatrix, Vector3};
 
 use super::super::deck::{CouplingKind, Deck};
-use super::{err, target_nodes};
+use super::err;
 use crate::model::{Dof, Equation, Model, ModelError, NodeIdx};
 
 type Term = (NodeIdx, Dof, f64);
@@ -24,6 +25,7 @@ type Term = (NodeIdx, Dof, f64);
 pub(super) fn couplings(
     deck: &Deck,
     node_map: &HashMap<u64, usize>,
+    elem_map: &HashMap<u64, usize>,
     model: &mut Model,
 ) -> Result<(), ModelError> {
     let entity = "*COUPLING";
@@ -33,37 +35,22 @@ pub(super) fn couplings(
             .get(&rid)
             .ok_or_else(|| err(&c.ref_node.loc, entity, format!("REF NODE {rid} is not defined")))?;
         let name = &c.surface.text;
-        let mut defs = deck.surfaces.iter().filter(|s| &s.name == name);
-        let surf = defs
-            .next()
-            .ok_or_else(|| err(&c.surface.loc, entity, format!("surface {name} is not defined")))?;
-        if let Some(again) = defs.next() {
-            return Err(err(
-                &again.loc,
-                format!("surface {name}"),
-                format!("defined twice; first at {}", surf.loc),
-            ));
-        }
-        let Some(targets) = &surf.nodes else {
+        let surf = super::surfaces::surface(deck, &c.surface, entity)?;
+        if surf.nodes.is_none() && c.kind == CouplingKind::Distributing {
             return Err(err(
                 &c.surface.loc,
                 entity,
                 format!(
-                    "surface {name} (at {}) is an element surface (TYPE=ELEMENT, the default): couplings on \
-                     element faces are not supported yet; give its nodes as a *SURFACE, TYPE=NODE",
+                    "surface {name} (at {}) is an element surface (TYPE=ELEMENT, the default): a *DISTRIBUTING \
+                     coupling on element faces is not supported yet (its weights on faces are not implemented); \
+                     give its nodes as a *SURFACE, TYPE=NODE for uniform weights",
                     surf.loc
                 ),
             ));
-        };
-        let mut seen = HashSet::new();
-        let mut nodes = Vec::new();
-        for t in targets {
-            for n in target_nodes(model, node_map, t, "*SURFACE")? {
-                if seen.insert(n) {
-                    nodes.push(n);
-                }
-            }
         }
+        // A node surface's nodes, or every node of an element surface's faces (a kinematic
+        // coupling moves them all rigidly, whatever their weights).
+        let nodes = super::surfaces::surface_nodes(surf, node_map, elem_map, model)?;
         if nodes.is_empty() {
             return Err(err(&c.surface.loc, entity, format!("surface {name} has no nodes")));
         }
