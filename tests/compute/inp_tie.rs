@@ -549,3 +549,30 @@ fn a_kinematic_coupling_on_an_element_surface_couples_the_faces_nodes() {
     let bare = cantilever_hz("C3D8", Some([4, 2, 2]), None, 1);
     assert!(by_faces[0] < 0.95 * bare[0], "{} vs {}", by_faces[0], bare[0]);
 }
+
+/// A face a solid type does not have, and a slave node of a beam (whose rotations a tie
+/// does not tie), with their exact messages.
+#[test]
+fn a_missing_face_and_a_slave_node_with_rotations_are_refused() {
+    let tet = "*NODE\n80001, 2.0, 0.0, 0.0\n80002, 2.1, 0.0, 0.0\n80003, 2.0, 0.1, 0.0\n80004, 2.0, 0.0, 0.1\n\
+               *ELEMENT, TYPE=C3D4, ELSET=ET\n80001, 80001, 80002, 80003, 80004\n\
+               *SOLID SECTION, ELSET=ET, MATERIAL=STEEL\n*SURFACE, NAME=BAD\n80001, S5\n*TIE, NAME=T1\nSB, BAD\n";
+    let text = deck([1, 1, 1], [1, 1, 1], 1.0, 0.0, tet, FREQ).0;
+    let l = line_of(&text, "80001, S5");
+    assert_eq!(
+        err(&text),
+        format!("bad.inp:{l}:8: *SURFACE: element 80001 (C3D4) has no face S5: it has S1 ... S4")
+    );
+    let beam = "*NODE\n90001, 0.5, 0.05, 0.075\n90002, 0.5, 0.3, 0.075\n*ELEMENT, TYPE=B31, ELSET=EBEAM\n90001, 90001, \
+                90002\n*BEAM SECTION, ELSET=EBEAM, MATERIAL=STEEL, SECTION=RECT\n0.01, 0.01\n\
+                *SURFACE, NAME=SN, TYPE=NODE\n90001\n*TIE, NAME=T1\nSN, MA\n";
+    let text = deck([1, 1, 1], [1, 1, 1], 1.0, 0.0, beam, FREQ).0;
+    let l = line_of(&text, "SN, MA");
+    assert_eq!(
+        err(&text),
+        format!(
+            "bad.inp:{l}:1: *TIE T1: node 90001 of slave surface SN belongs to a B31 element: tying a node with \
+             rotations (beam or shell) is not supported yet (CalculiX expands such elements into solids first)"
+        )
+    );
+}
