@@ -6,7 +6,9 @@
 //! numeric factorisation, Lanczos, Sturm check). Target for the whole solve: ≤ 3 s.
 //!
 //! Run: `cargo bench --bench solid` (`DECKSPEC_SOLID_RUNS` = repetitions, default 3;
-//! `DECKSPEC_SOLID_CELLS=nx,ny,nz` another block).
+//! `DECKSPEC_SOLID_CELLS=nx,ny,nz` another block: `38,10,10` is issue #18's ~100,000-DOF case,
+//! a 3.8 × 1.0 × 1.0 m column of 22,800 C3D10, 100,548 free DOFs; `DECKSPEC_SOLID_BLOCK` = the
+//! Lanczos block size, default 0 = automatic).
 
 use std::time::Instant;
 
@@ -76,7 +78,9 @@ fn main() -> anyhow::Result<()> {
     let t = Instant::now();
     let (_, model) = block.build("column.inp", Step::Frequency(30)).map_err(anyhow::Error::msg)?;
     let build_s = t.elapsed().as_secs_f64();
-    let opts = ModalOptions { eigen: EigenOptions { modes: 30, ..EigenOptions::default() }, reference: None };
+    let block: usize = std::env::var("DECKSPEC_SOLID_BLOCK").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+    let opts =
+        ModalOptions { eigen: EigenOptions { modes: 30, block, ..EigenOptions::default() }, reference: None };
     let (mut total, mut elements, mut assemble, mut factor, mut lanczos, mut sturm) =
         (vec![], vec![], vec![], vec![], vec![], vec![]);
     let mut last = None;
@@ -92,6 +96,15 @@ fn main() -> anyhow::Result<()> {
         last = Some(a);
     }
     let a = last.ok_or_else(|| anyhow::anyhow!("no run"))?;
+    // the symbolic analysis alone (three orderings analysed, part of "factorisation" below)
+    let t = Instant::now();
+    let symbolic = deckspec::eigen::Symbolic::new(&a.system)?;
+    println!(
+        "symbolic analysis (AMD, natural, nested dissection; kept {:?}): {:.3} s",
+        symbolic.ordering(),
+        t.elapsed().as_secs_f64()
+    );
+    drop(symbolic);
     println!(
         "C3D10 column {} x {} x {} cells: {} nodes, {} elements, {} free DOFs, nnz(K upper) {}, ordering {:?}, nnz(L) {} (model built in {build_s:.2} s)",
         cells[0],
@@ -103,6 +116,16 @@ fn main() -> anyhow::Result<()> {
         a.system.k.val().len(),
         a.modes.stats.ordering,
         a.modes.stats.nnz_l
+    );
+    println!(
+        "blocks of {} ({}; DECKSPEC_SOLID_BLOCK, 0 = automatic), block solves {}",
+        opts.eigen.block_for(a.modes.stats.nnz_l),
+        if block == 0 { "automatic" } else { "given" },
+        if a.modes.stats.nnz_l >= deckspec::eigen::LARGE_FACTOR {
+            "on one thread"
+        } else {
+            "split over two threads"
+        }
     );
     println!(
         "30 modes, medians over {} runs: total {:.3} s (target ≤ 3 s) = elements {:.3} s + assembly {:.3} s + \

@@ -60,12 +60,16 @@ pub struct EigenOptions {
     pub modes: usize,
     /// Shift σ (rad²/s²), negative; `None` picks one from the matrices' scale.
     pub shift: Option<f64>,
-    /// Lanczos block size (≥ 2 to resolve repeated eigenvalues). The default 4: on the
-    /// 20,000-DOF bench models a triangular solve costs about the same per right-hand side
-    /// with 4 or 8 of them, while a narrower block reaches 30 modes with fewer vectors
-    /// (108 instead of 144 on the lattice mast, 156 instead of 224 on the shell column),
-    /// which the orthogonalisation pays for quadratically; 3 needs more solves than it saves
-    /// (benches `modal`, `shell`).
+    /// Lanczos block size (≥ 2 to resolve repeated eigenvalues); 0 (the default) chooses
+    /// ([`Self::block_for`]): 4, or [`WIDE_BLOCK`] where the factor holds at least
+    /// [`LARGE_FACTOR`] entries. Why 4: on the 20,000-DOF bench models a triangular solve
+    /// costs about the same per right-hand side with 4 or 8 of them, while a narrower block
+    /// reaches 30 modes with fewer vectors (108 instead of 144 on the lattice mast, 156
+    /// instead of 224 on the shell column), which the orthogonalisation pays for
+    /// quadratically; 3 needs more solves than it saves (benches `modal`, `shell`). Why wider
+    /// on large factors: there each block solve streams the whole factor from memory (150 MB
+    /// on the 30,000-DOF C3D10 column of `benches/solid.rs`, 770 MB at 100,000 DOFs), so the
+    /// cost is per solve, not per right-hand side (issue #18, `assets/manual/solver.md`).
     pub block: usize,
     /// Relative residual tolerance of the shift-inverted Ritz pairs, ‖Op u − θu‖_M / θ, in
     /// (0, 1e-4]: [`DEFAULT_TOL`] (1e-10) by default.
@@ -105,7 +109,7 @@ impl Default for EigenOptions {
         Self {
             modes: 30,
             shift: None,
-            block: 4,
+            block: 0,
             tol: DEFAULT_TOL,
             dense_limit: 240,
             subspace: None,
@@ -115,6 +119,36 @@ impl Default for EigenOptions {
             memory_limit: MemoryLimit::Detect,
             band: None,
         }
+    }
+}
+
+/// Stored factor entries from which the automatic block size is [`WIDE_BLOCK`] and the block
+/// solves are not split over two threads (80 MB of factor, far beyond any cache; the sample
+/// cranes and the shell and lattice benches stay below 6 M, the 30,000-DOF C3D10 column of
+/// `benches/solid.rs` has 19 M).
+pub const LARGE_FACTOR: usize = 10_000_000;
+
+/// The automatic block size on a factor of at least [`LARGE_FACTOR`] entries. On the
+/// 30,000-DOF C3D10 column (`benches/solid.rs`, loaded host, solves not split): blocks of 4
+/// take 43 solves (172 vectors) and 4.3 s of block solves, of 8 27 solves and 3.5 s, of 12
+/// 20 solves and 2.2 s; blocks of 16 outgrow the default subspace and restart (31 solves).
+pub const WIDE_BLOCK: usize = 12;
+
+impl EigenOptions {
+    /// The block size of a solve whose factor holds `factor_len` entries: [`Self::block`]
+    /// when given (at least 2), else 4, or [`WIDE_BLOCK`] from [`LARGE_FACTOR`] entries on.
+    pub fn block_for(&self, factor_len: usize) -> usize {
+        match self.block {
+            0 if factor_len >= LARGE_FACTOR => WIDE_BLOCK,
+            0 => 4,
+            b => b.max(2),
+        }
+    }
+
+    /// These options with the block size [`Self::block_for`] a factor of `factor_len`
+    /// entries gets.
+    pub(crate) fn resolved(&self, factor_len: usize) -> Self {
+        Self { block: self.block_for(factor_len), ..self.clone() }
     }
 }
 
@@ -501,6 +535,49 @@ mod tests {
             k: SparseColMat::try_new_from_triplets(n, n, &k).expect("K"),
             m: SparseColMat::try_new_from_triplets(n, n, &m).expect("M"),
         }
+    }
+
+    #[test]
+    fn the_automatic_block_is_wide_only_on_a_large_factor() {
+        let auto = EigenOptions::default();
+        assert_eq!(auto.block, 0);
+        assert_eq!(auto.block_for(LARGE_FACTOR - 1), 4);
+        assert_eq!(auto.block_for(LARGE_FACTOR), WIDE_BLOCK);
+        // a block given is kept on any factor (at least 2, for repeated eigenvalues)
+        for (given, used) in [(4, 4), (8, 8), (1, 2)] {
+            let opts = EigenOptions { block: given, ..EigenOptions::default() };
+            assert_eq!(opts.block_for(LARGE_FACTOR), used);
+            assert_eq!(opts.block_for(10), used);
+        }
+        assert_eq!(auto.resolved(LARGE_FACTOR).block, WIDE_BLOCK);
+    }
+
+    #[test]
+    fn blocks_of_twelve_give_the_frequencies_of_blocks_of_four() {
+        // The wide block of large factors on a small C3D10 column (6 × 2 × 2 cells, 900 free
+        // DOFs, sparse path): the same 12 eigenvalues to 1e-11 relative. Both runs hold the
+        // Ritz residuals to 1e-10 and the eigenvalue error is second order in them (≈ 1e-20,
+        // plus the rounding of the solves, ≈ 1e-13 here), so 1e-11 leaves room only for
+        // rounding; measured 1.1e-14, with 17 block solves of 4 against 12 of 12.
+        use crate::generate::solid_block::{SolidBlock, Step};
+        let block = SolidBlock::steel(crate::model::ElementType::C3D10, [0.6, 0.2, 0.2], [6, 2, 2]);
+        let (_, model) = block.build("column.inp", Step::Frequency(1)).expect("block");
+        let elems: Vec<_> = (0..model.elements.len())
+            .map(|e| crate::element::element_matrices(&model, e).expect("element"))
+            .collect();
+        let (topo, _) = crate::assembly::Topology::new(&model, &elems).expect("topology");
+        let sys = topo.assemble_values(&elems).expect("assembly");
+        assert_eq!(sys.n(), 900);
+        let solve_with_block = |block| {
+            solve(&sys, &EigenOptions { modes: 12, block, ..EigenOptions::default() }).expect("modes")
+        };
+        let (four, twelve) = (solve_with_block(4), solve_with_block(WIDE_BLOCK));
+        let auto = solve_with_block(0);
+        assert_eq!(auto.lambda, four.lambda, "the automatic block on a small factor is 4");
+        let worst =
+            four.lambda.iter().zip(&twelve.lambda).map(|(a, b)| ((a - b) / a).abs()).fold(0.0, f64::max);
+        assert!(worst <= 1e-11, "blocks of 4 and 12 differ by {worst:e}");
+        assert!(twelve.stats.block_solves < four.stats.block_solves);
     }
 
     #[test]

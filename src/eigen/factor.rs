@@ -253,7 +253,10 @@ impl<'a> Factor<'a> {
     pub(super) fn new(sys: &SystemMatrices, symbolic: &'a Symbolic, shift: f64) -> Result<Self, EigenError> {
         let a = symbolic.shifted(sys, shift);
         let sym = &symbolic.inner;
-        // sequential: Par::rayon(2) was 1.7× slower on 2 cores for these factors
+        // sequential: Par::rayon(2) was 1.7× slower on 2 cores for the shell factors, and no
+        // faster on the 30,000-DOF C3D10 column at load 7 (symbolic + numeric 1.9 and 2.9 s
+        // with it against 1.6–2.9 s without; the Sturm check's LDLᵀ 1.6 and 2.2 s against
+        // 1.0–1.7 s)
         let par = Par::Seq;
         let mut values = vec![0.0f64; sym.len_val()];
         let mut mem = MemBuffer::try_new(sym.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
@@ -269,8 +272,13 @@ impl<'a> Factor<'a> {
         )
         .map_err(|_| EigenError::NotPositiveDefinite { shift })?;
         let empty = || MemBuffer::new(faer::dyn_stack::StackReq::empty());
-        let split =
-            sym.nrows() >= SPLIT_MIN_DOFS && std::thread::available_parallelism().is_ok_and(|p| p.get() >= 2);
+        // Not on a large factor: each half streams the whole factor, and the solves are
+        // bound by memory bandwidth there (30,000-DOF C3D10 column, loaded host: 43 blocks of
+        // 4 in 7.2–8.5 s split against 4.3 s whole; 20 blocks of 12 in 3.6–4.6 s against
+        // 2.2–2.7 s).
+        let split = sym.nrows() >= SPLIT_MIN_DOFS
+            && sym.len_val() < super::LARGE_FACTOR
+            && std::thread::available_parallelism().is_ok_and(|p| p.get() >= 2);
         Ok(Self { symbolic, values, mem: [empty(), empty()], cols: 0, split, held: false })
     }
 
@@ -283,7 +291,7 @@ impl<'a> Factor<'a> {
     /// rhs ← (K − σM)⁻¹ rhs.
     ///
     /// On a machine with two or more cores a block of two or more columns is solved as two
-    /// halves on two threads, each with its own workspace (the factor is only read): on the
+    /// halves on two threads (below [`super::LARGE_FACTOR`] factor entries; see [`Self::new`]), each with its own workspace (the factor is only read): on the
     /// 20,000-DOF bench models the block solves take 20–45 % less time than one thread's
     /// (lattice 0.114–0.123 s against 0.145–0.170 s for 27 blocks of 4, in alternating
     /// runs). Each triangular solve itself is sequential: faer's parallel one was 2–3× slower

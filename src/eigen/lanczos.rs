@@ -93,6 +93,7 @@ pub(super) fn solve(
     second_core_busy: &std::sync::atomic::AtomicBool,
 ) -> Result<(Vec<f64>, Mat<f64>, EigenStats), EigenError> {
     faer::set_global_parallelism(Par::Seq);
+    let opts = &opts.resolved(symbolic.len_val());
     let n = sys.n();
     let b = opts.block.max(2);
     let t0 = Instant::now();

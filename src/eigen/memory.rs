@@ -61,6 +61,7 @@ pub fn estimate(
     let n = sys.n();
     let f64s = |count: usize| 8 * count as u64;
     let factor_entries = symbolic.factor_len();
+    let opts = &opts.resolved(factor_entries);
     let factor_bytes = f64s(factor_entries) + symbolic.numeric_scratch_bytes() as u64;
     let (cap, kr) = lanczos::workspace(n, nev, opts);
     // V, MV, Op V (n × cap); Ritz vectors, their M and Op images (n × kr); H (cap × cap); the

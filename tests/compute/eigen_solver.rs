@@ -126,9 +126,11 @@ fn lanczos_with_restarts_and_with_early_stop_keeps_the_closed_form() {
             assert!(s.restarts > 0, "a 46-column basis cannot hold 30 converged modes: {s:?}");
         } else {
             // default basis max(6·30 + 4·b, 30 + 8·b) columns
-            let full = (6 * 30 + 4 * opts.block).max(30 + 8 * opts.block);
+            let b = opts.block_for(s.nnz_l);
+            assert_eq!(b, 4, "the automatic block of a small factor");
+            let full = (6 * 30 + 4 * b).max(30 + 8 * b);
             assert_eq!(s.restarts, 0, "{s:?}");
-            assert!(s.block_solves * opts.block < full, "stopped only when full: {s:?}");
+            assert!(s.block_solves * b < full, "stopped only when full: {s:?}");
         }
     }
 }
