@@ -122,25 +122,30 @@ impl Symbolic {
         let n = sys.n();
         let (new_ptr, new_rows, keep) = compress(sys);
         let key = pattern_key(sys);
-        let order = super::dissection::nested_dissection(n, &new_ptr, &new_rows);
-        let mut inverse = vec![0usize; n];
-        for (k, &v) in order.iter().enumerate() {
-            inverse[v] = k;
-        }
         let pattern = SymbolicSparseColMat::new_checked(n, n, new_ptr, None, new_rows);
-        let analyse = |ordering| {
-            factorize_symbolic_cholesky(
-                pattern.as_ref(),
-                Side::Upper,
-                ordering,
-                CholeskySymbolicParams::default(),
-            )
-            .map_err(faer_err)
+        let pattern_ref = pattern.as_ref();
+        let analyse = |ordering: SymmetricOrdering<'_, usize>| {
+            factorize_symbolic_cholesky(pattern_ref, Side::Upper, ordering, CholeskySymbolicParams::default())
+                .map_err(faer_err)
         };
-        let amd = analyse(SymmetricOrdering::Amd)?;
-        let natural = analyse(SymmetricOrdering::Identity)?;
-        let dissected =
-            analyse(SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&order, &inverse, n)))?;
+        // AMD on one thread, the dissection and the other two analyses on the other: each
+        // analysis is the same whichever thread makes it, so the choice is too.
+        let (amd, (natural, dissected)) = rayon::join(
+            || analyse(SymmetricOrdering::Amd),
+            || {
+                let (ptr, rows) = (pattern.col_ptr(), pattern.row_idx());
+                let order = super::dissection::nested_dissection(n, ptr, rows);
+                let mut inverse = vec![0usize; n];
+                for (k, &v) in order.iter().enumerate() {
+                    inverse[v] = k;
+                }
+                let natural = analyse(SymmetricOrdering::Identity);
+                let dissected =
+                    analyse(SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&order, &inverse, n)));
+                (natural, dissected)
+            },
+        );
+        let (amd, natural, dissected) = (amd?, natural?, dissected?);
         // ties go to the first: AMD, then the natural order
         let (inner, ordering) =
             [(amd, Ordering::Amd), (natural, Ordering::Natural), (dissected, Ordering::NestedDissection)]
