@@ -18,7 +18,14 @@
 //! `eigsh(K, M, sigma=0, tol=1e-14)` on deckspec's K and M gives 9.482984 Hz, between the two,
 //! and the installed ccx 2.20 (`ccx -i dloadlin20f`) prints the reference's 9.482967.
 //!
-//! Of the 90 decks, these 30 are read and compared (the survey of `deckspec modes` over the
+//! beam_sens_freq_coord1, sens_modalstress and transition (one C3D8 cantilever, 2 × 2 × 8)
+//! give 10 node fields on each C3D8 record: ccx reads the first 8 (`src/elements.f:479`) and
+//! so does deckspec, with a warning; they are compared at 2e-6 as the others. Their
+//! *SENSITIVITY step comes after the frequency step and does not change its modes.
+//! dloadlinIf (C3D8I, 10 fields likewise) is compared in its own test below: CalculiX's
+//! C3D8I gives its incompatible modes mass, deckspec's (as Abaqus's) condenses them.
+//!
+//! Of the 90 decks, these 33 are read and compared (the survey of `deckspec modes` over the
 //! folder, 2026-12-20). Three more are read but not compared here, because CalculiX expands
 //! B32R beams into C3D20R bricks and deckspec's B32R is a Timoshenko beam without warping
 //! (measured f1 … f5, deckspec against ccx): boxprofile −2.0, −1.6, −4.1, −3.3, −12.8 %;
@@ -33,9 +40,8 @@
 //!   rotor), a PERTURBATION frequency step after loads on solids (beamf2, beamf3: read as a
 //!   preload since #19, then refused, the stress stiffness of solids is not implemented);
 //! - material: orthotropic `*ELASTIC` (acou3, sens_freq_orien), temperature tables (beamft);
-//! - element records with more fields than the type has nodes (ccx reads the first ones):
-//!   C3D8 with 10 (beam_sens_freq_coord1–3, sens_modalstress, transition), C3D8I with 10
-//!   (dloadlinIf);
+//! - prestress of solids: beam_sens_freq_coord2 and 3 (C3D8 with 10 node fields, read as
+//!   above) have a *STATIC step with a *CLOAD before a PERTURBATION frequency step;
 //! - not modes: `*FREQUENCY, SOLVER=MATRIXSTORAGE` (beamf4), `*MATRIX ASSEMBLE` (beamfsuper), a
 //!   fourth `*FREQUENCY` field (beamfsms);
 //! - `*SHELL SECTION, NODAL THICKNESS` (shellf, shellf2, S8);
@@ -54,15 +60,19 @@
 use std::path::Path;
 
 use deckspec::eigen::EigenOptions;
+use deckspec::element::solid::{SolidMaterial, c3d8i};
+use deckspec::element::{ElementMatrices, element_matrices};
 use deckspec::input::read_inp;
-use deckspec::modes::{ModalOptions, analyse};
+use deckspec::model::{Node, NodeId};
+use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
 
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference-decks/calculix");
 
 /// The decks read and compared (C3D8, C3D20, C3D20R; mass2 adds MASS elements, beamfsh1 two
 /// S8R shells 0.1 mm thick, whose share of the modes is below the reference's digits).
-const DECKS: [&str; 30] = [
+const DECKS: [&str; 33] = [
     "beam8f",
+    "beam_sens_freq_coord1",
     "beamdy1",
     "beamdy10",
     "beamdy10bm",
@@ -91,7 +101,9 @@ const DECKS: [&str; 30] = [
     "beamfstrucdamp",
     "dloadlin20f",
     "mass2",
+    "sens_modalstress",
     "spring5",
+    "transition",
 ];
 
 /// The CYCLES/TIME column of the first EIGENVALUE OUTPUT table of a ccx `.dat` file.
@@ -147,4 +159,75 @@ fn calculix_solid_decks_give_calculix_frequencies() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// dloadlinIf: a 300 × 30 × 1 mm cantilever plate of 15 C3D8I bricks 20 × 30 × 1 mm (one
+/// through the width and the thickness), 10 node fields per record (the first 8 read).
+///
+/// deckspec's C3D8I condenses its incompatible modes, massless (as Abaqus); CalculiX keeps
+/// them as three extra nodes per element and gives them the mass of the bubble functions
+/// 1 − ξ² (`shape8humass.f`; `solid_calculix.rs` shows the same on a cantilever block). The
+/// bending modes through the thickness then differ by up to 16 % (the bubble carries all of
+/// the element's curvature, and ccx's makes them heavier); the in-plane and torsion modes,
+/// where the bubbles hardly move, agree to the reference's digits. Asserted: (1) deckspec's
+/// frequencies differ from the reference by the measured amounts, within half a unit of
+/// their third digit (and the reference's rounding); (2) the same deck, the same stiffness
+/// kernel with CalculiX's treatment (`c3d8i::calculix_variant`, 11-node elements) gives the
+/// reference as closely as the decks above (f1 −2.5e-6, as ill-conditioned as dloadlin20f's;
+/// modes 2–10 ≤ 2.5e-7), so nothing else differs. The elements are
+/// parallelepipeds, so Taylor's det J₀/det J factor (deckspec's, not ccx's) is 1 and plays no
+/// part. Mode 8 of deckspec (963.126 Hz) is mode 9 of ccx (963.1259 Hz): the in-plane mode
+/// does not move while ccx's fifth bending mode falls below it, so the list is compared by
+/// index as the solver sorts it.
+#[test]
+fn dloadlinif_c3d8i_differs_from_calculix_by_the_mass_of_its_incompatible_modes_only() {
+    let name = "dloadlinIf";
+    let model = read_inp(Path::new(&format!("{DIR}/{name}.inp"))).expect("read");
+    let want = reference_hz(&std::fs::read_to_string(format!("{DIR}/{name}.dat.ref")).expect("dat.ref"));
+    assert_eq!(want.len(), 10);
+    let opts = ModalOptions { eigen: EigenOptions { modes: 10, ..EigenOptions::default() }, reference: None };
+    let frequencies = |a: &ModalAnalysis| (0..10).map(|i| a.frequency_hz(i)).collect::<Vec<f64>>();
+    let rel = |got: &[f64]| got.iter().zip(&want).map(|(g, w)| g / w - 1.0).collect::<Vec<f64>>();
+
+    let own: Vec<ElementMatrices> =
+        (0..model.elements.len()).map(|e| element_matrices(&model, e).expect("element")).collect();
+    let ours = rel(&frequencies(
+        &ModalAnalysis::from_elements(&model, &own, &opts, Default::default()).expect("modes"),
+    ));
+    // measured 2026-12-21 (deckspec / ccx − 1)
+    let measured =
+        [-8.783e-5, 3.653e-3, 1.575e-2, -1.2e-7, -5.269e-4, 3.593e-2, 6.552e-2, 9.79e-2, 6.522e-3, 0.1571];
+    for (i, (r, w)) in ours.iter().zip(measured).enumerate() {
+        assert!((r - w).abs() <= 0.005 * w.abs() + 2e-6, "mode {}: {ours:?}", i + 1);
+    }
+
+    // CalculiX's C3D8I: three more nodes per element for the incompatible modes, with mass
+    let m = &model.materials[0];
+    let mat = SolidMaterial {
+        young: m.young.expect("E"),
+        poisson: m.poisson.expect("nu"),
+        density: m.density.expect("rho"),
+    };
+    let mut ext = model.clone();
+    let mut elems = Vec::new();
+    for e in 0..model.elements.len() {
+        let xyz: [[f64; 3]; 8] = std::array::from_fn(|a| model.nodes[model.elements[e].nodes[a]].xyz);
+        let centre: [f64; 3] = std::array::from_fn(|k| xyz.iter().map(|p| p[k]).sum::<f64>() / 8.0);
+        for _ in 0..3 {
+            let id = NodeId(1_000_000 + ext.nodes.len() as u64);
+            let loc = ext.nodes[0].loc.clone();
+            ext.nodes.push(Node { id, xyz: centre, loc });
+            ext.elements[e].nodes.push(ext.nodes.len() - 1);
+        }
+        elems.push(c3d8i::calculix_variant(&xyz, &mat).expect("element"));
+    }
+    let theirs = rel(&frequencies(
+        &ModalAnalysis::from_elements(&ext, &elems, &opts, Default::default()).expect("modes"),
+    ));
+    // f1 at 1e-5 as dloadlin20f's f1 (the same plate, as ill-conditioned: see the module
+    // comment), measured −2.5e-6; modes 2–10 at 2e-6, measured ≤ 2.5e-7
+    for (i, r) in theirs.iter().enumerate() {
+        let tol = if i == 0 { 1e-5 } else { 2e-6 };
+        assert!(r.abs() <= tol, "CalculiX's C3D8I, mode {}: {theirs:?}", i + 1);
+    }
 }

@@ -22,6 +22,27 @@ use crate::model::{Diagnostic, Dof, ElementType, ModelError, SourceLoc};
 pub(crate) use raw::*;
 use steps::Step;
 
+/// The solid records of one `*ELEMENT` block that give more node fields than the type has
+/// nodes (`lines.rs`, `Reader::element`): the first one, and how many.
+struct ExtraNodeFields {
+    /// The first field not read, of the first such record.
+    loc: SourceLoc,
+    /// That record's element id and the fields not read.
+    element: u64,
+    fields: Vec<String>,
+    records: usize,
+}
+
+impl ExtraNodeFields {
+    /// Counts one more such record; the first one is kept for the warning.
+    fn add(tally: &mut Option<Self>, (element, loc, fields): (u64, SourceLoc, Vec<String>)) {
+        match tally {
+            Some(t) => t.records += 1,
+            None => *tally = Some(Self { loc, element, fields, records: 1 }),
+        }
+    }
+}
+
 /// Where the data lines of the current keyword go.
 enum Block {
     /// Before the first keyword: the first line of text met there and the count.
@@ -46,6 +67,9 @@ enum Block {
         first: usize,
         /// A record that needs more nodes and ended with a comma: continued by the next line.
         pending: Option<DataLine>,
+        /// Solid records with node fields after the type's last node, which CalculiX does not
+        /// read: reported once when the block ends.
+        extra: Option<ExtraNodeFields>,
     },
     Set,
     Boundary,
@@ -346,7 +370,13 @@ impl Reader {
                     )
                 })?;
                 let elset = kw.optional("ELSET").map(|f| normalise(&f.text));
-                self.block = Block::Element { kind, elset, first: self.deck.elements.len(), pending: None };
+                self.block = Block::Element {
+                    kind,
+                    elset,
+                    first: self.deck.elements.len(),
+                    pending: None,
+                    extra: None,
+                };
             }
             "NSET" | "ELSET" => {
                 let node = name == "NSET";

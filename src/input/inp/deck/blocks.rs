@@ -3,7 +3,9 @@
 
 use super::super::lexer::{DataLine, Keyword};
 use super::super::values::{at_most, err_at};
-use super::{Block, CouplingKind, RawRigidBody, Reader, SetOp, check_params, dof, plural, upper};
+use super::{
+    Block, CouplingKind, ExtraNodeFields, RawRigidBody, Reader, SetOp, check_params, dof, plural, upper,
+};
 use crate::model::{Diagnostic, ModelError};
 
 impl Reader {
@@ -49,7 +51,11 @@ impl Reader {
                     }
                     return Ok(());
                 }
-                self.element(kind, &record)
+                let extra = self.element(kind, &record)?;
+                if let (Some(x), Block::Element { extra: tally, .. }) = (extra, &mut self.block) {
+                    ExtraNodeFields::add(tally, x);
+                }
+                Ok(())
             }
             Block::Set => self.set_line(&line),
             Block::Boundary => self.boundary(&line),
@@ -133,9 +139,29 @@ impl Reader {
                 let range = first..self.deck.nodes.len();
                 self.deck.set_ops.push(SetOp::NodeBlock { set, range });
             }
-            Block::Element { kind, elset, first, pending } => {
-                if let Some(record) = pending {
-                    self.element(kind, &record)?;
+            Block::Element { kind, elset, first, pending, mut extra } => {
+                if let Some(record) = pending
+                    && let Some(x) = self.element(kind, &record)?
+                {
+                    ExtraNodeFields::add(&mut extra, x);
+                }
+                if let Some(x) = extra {
+                    let others = match x.records {
+                        1 => String::new(),
+                        n => format!(" ({} more record{} of this block likewise)", n - 1, plural(n - 1)),
+                    };
+                    let msg = format!(
+                        "field{s} {} after the {n} nodes of a {} record not read{others}: CalculiX reads \
+                         the first {n} node fields of a solid record and ignores the rest (ccx 2.20 \
+                         src/elements.f:479), so deckspec does too; the node{s} named there {are} not \
+                         part of the element",
+                        x.fields.join(", "),
+                        kind.name(),
+                        s = plural(x.fields.len()),
+                        n = kind.node_count(),
+                        are = if x.fields.len() == 1 { "is" } else { "are" },
+                    );
+                    self.warn(&x.loc, format!("element {}", x.element), msg);
                 }
                 if let Some(set) = elset {
                     let range = first..self.deck.elements.len();

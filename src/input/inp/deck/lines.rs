@@ -10,7 +10,7 @@ use super::{
     Block, RawBoundary, RawElement, RawEquation, RawMpc, RawNode, RawStress, RawSurface, RawTerm, Reader,
     SetEntry, SetOp, Target, check_params, dof, plural, target,
 };
-use crate::model::{Dof, ElementType, LinkKind, ModelError};
+use crate::model::{Dof, ElementType, LinkKind, ModelError, SourceLoc};
 
 impl Reader {
     /// `*SURFACE`: a node surface (`TYPE=NODE`) is read for the couplings; an element surface
@@ -200,24 +200,40 @@ impl Reader {
     }
 
     /// One element record (continuation lines already joined by the caller).
-    pub(super) fn element(&mut self, kind: ElementType, line: &DataLine) -> Result<(), ModelError> {
+    ///
+    /// A solid record may give more node fields than the type has nodes: CalculiX reads the
+    /// first ones and not the rest (ccx 2.20 `src/elements.f:479`, `do j=2,min(n,nope+1)`:
+    /// fields 2 … nope+1 of the line, a continuation line only while fewer were given), so
+    /// deckspec does too and returns the element id and the fields not read, for one warning
+    /// per block. Beams and shells keep the exact count: an extra node of a beam is its
+    /// orientation node in Abaqus, which CalculiX would drop.
+    pub(super) fn element(
+        &mut self,
+        kind: ElementType,
+        line: &DataLine,
+    ) -> Result<Option<(u64, SourceLoc, Vec<String>)>, ModelError> {
         let f = &line.fields;
         let eid = id(&f[0], "*ELEMENT", "element id")?;
         let entity = format!("element {eid}");
         let given = f.len() - 1;
-        if given != kind.node_count() {
+        let want = kind.node_count();
+        if given < want || (given > want && !kind.is_solid()) {
             return Err(err_at(
                 &f[0],
                 &entity,
-                format!("type {} takes {} node(s), got {given}", kind.name(), kind.node_count()),
+                format!("type {} takes {want} node(s), got {given}", kind.name()),
             ));
         }
-        let nodes = f[1..]
+        let nodes = f[1..=want]
             .iter()
             .map(|n| Ok((id(n, &entity, "node id")?, n.loc.clone())))
             .collect::<Result<_, _>>()?;
         self.deck.elements.push(RawElement { id: eid, kind, nodes, loc: f[0].loc.clone() });
-        Ok(())
+        let mut dropped = f[want + 1..].iter().filter(|x| !x.text.is_empty()).peekable();
+        let Some(loc) = dropped.peek().map(|x| x.loc.clone()) else {
+            return Ok(None);
+        };
+        Ok(Some((eid, loc, dropped.map(|x| x.text.clone()).collect())))
     }
 
     /// A data line of `*NSET`/`*ELSET` (without GENERATE): ids and set names; empty fields are

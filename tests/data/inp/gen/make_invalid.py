@@ -373,8 +373,10 @@ case("solid_section_area_on_solids", BRICK[:17] + ["1e-4"] + BRICK[17:],
      "no data line (a cross-section area or a plane thickness is not read for them); delete it")
 case("solid_wrong_node_count", edit(BRICK, {11: "1, 1, 2, 3, 4, 5, 6, 7"}),
      "F:11:1: element 1: type C3D8 takes 8 node(s), got 7")
-case("solid_record_extra_nodes", edit(BRICK, {11: "1, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10"}),
-     "F:11:1: element 1: type C3D8 takes 8 node(s), got 10")
+# A solid record with more node fields reads its first ones, as CalculiX (tests/compute/
+# inp_solid.rs); a shell record keeps the exact count.
+case("shell_record_extra_node", edit(SHELL, {7: "1, 1, 2, 3, 4, 1"}),
+     "F:7:1: element 1: type S4 takes 4 node(s), got 5")
 case("solid_section_on_shell", SHELL + ["*SOLID SECTION, ELSET=PLATE, MATERIAL=STEEL"],
      "F:13:1: element 1: type S4 cannot take a *SOLID SECTION")
 case("shell_section_on_solid", BRICK[:16] + ["*SHELL SECTION, ELSET=BLOCK, MATERIAL=STEEL", "0.01"] + BRICK[17:],
