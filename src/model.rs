@@ -378,6 +378,9 @@ pub struct Model {
     pub node_labels: BTreeMap<u64, String>,
     /// Likewise for elements, by internal [`ElementId`].
     pub element_labels: BTreeMap<u64, String>,
+    /// Shell thickness at nodes (m), `*NODAL THICKNESS`: used by the shells whose
+    /// `*SHELL SECTION` says NODAL THICKNESS.
+    pub nodal_thickness: BTreeMap<NodeIdx, f64>,
 }
 
 impl Model {

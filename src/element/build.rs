@@ -4,8 +4,8 @@
 
 use super::beam::BeamTheory;
 use super::inputs::{
-    Constant, TrussParts, beam_parts, beam3_of, nastran_constant, property, shell_section, solid_input,
-    truss_parts, wrong_property,
+    Constant, TrussParts, beam_parts, beam3_of, nastran_constant, property, shell_section,
+    shell_section_nodal, solid_input, truss_parts, wrong_property,
 };
 use super::quality::shell_quality;
 use super::transform::element_error;
@@ -173,8 +173,19 @@ pub(super) fn quadratic_shell_element(
     lumped: bool,
 ) -> Result<ElementMatrices, ModelError> {
     let (el, xyz) = transform::element_nodes(model, e)?;
-    let (thickness, offset, mat) = shell_section(model, el)?;
+    let (thickness, offset, mat, nodal) = shell_section_nodal(model, el)?;
     let p: Vec<[f64; 3]> = xyz.iter().map(|v| [v.x, v.y, v.z]).collect();
+    if let Some(h) = nodal {
+        let result = if el.kind == ElementType::S6 {
+            let x: [[f64; 3]; 6] = std::array::from_fn(|i| p[i]);
+            shell::tri6::tri6_nodal(&x, &std::array::from_fn(|i| h[i]), offset, &mat, lumped)
+        } else {
+            let x: [[f64; 3]; 8] = std::array::from_fn(|i| p[i]);
+            let reduced = el.kind == ElementType::S8R;
+            shell::quad8::quad8_nodal(&x, &std::array::from_fn(|i| h[i]), offset, &mat, reduced, lumped)
+        };
+        return result.map_err(|err| element_error(el, err.to_string()));
+    }
     let result = if el.kind == ElementType::S6 {
         let x: [[f64; 3]; 6] = std::array::from_fn(|i| p[i]);
         if lumped {

@@ -5,7 +5,7 @@
 use super::beam::BeamMaterial;
 use super::transform::element_error;
 use super::{beam3, section, shell, solid, transform};
-use crate::model::{ElemIdx, Element, MatIdx, Material, Model, ModelError, Property};
+use crate::model::{ElemIdx, Element, ElementType, MatIdx, Material, Model, ModelError, Property};
 
 /// The element's property, which must exist.
 pub(super) fn property<'a>(model: &'a Model, el: &Element, wants: &str) -> Result<&'a Property, ModelError> {
@@ -121,21 +121,73 @@ pub(super) fn finite_prestress(el: &Element) -> Result<f64, ModelError> {
     Ok(sigma)
 }
 
-/// Thickness, offset and material constants of a shell's `*SHELL SECTION`.
+/// Thickness, offset and material constants of a shell's `*SHELL SECTION`. A section with
+/// NODAL THICKNESS is refused here: only the stiffness and mass of the quadratic shells read
+/// it ([`shell_section_nodal`]), and a caller of this one would use a uniform thickness.
 pub(super) fn shell_section(
     model: &Model,
     el: &Element,
 ) -> Result<(f64, f64, shell::ShellMaterial), ModelError> {
-    let (material, thickness, offset) = match property(model, el, "a *SHELL SECTION")? {
-        Property::Shell { material, thickness, offset, .. } => (*material, *thickness, *offset),
+    if let Some(Property::Shell { nodal_thickness: true, loc, .. }) =
+        el.property.and_then(|p| model.properties.get(p))
+    {
+        let not = match el.kind {
+            ElementType::S8 | ElementType::S8R | ElementType::S6 => {
+                "not for shell stresses or the stress stiffness".to_string()
+            }
+            other => format!("not on {} elements", other.name()),
+        };
+        return Err(element_error(
+            el,
+            format!(
+                "the thickness per node of *SHELL SECTION, NODAL THICKNESS ({loc}) is read only for the \
+                 stiffness and mass of S8, S8R and S6 elements, {not}"
+            ),
+        ));
+    }
+    shell_section_nodal(model, el).map(|(t, o, m, _)| (t, o, m))
+}
+
+/// A `*SHELL SECTION` read for an element: thickness (m), offset, material, and the
+/// thickness at each node (m) when the section says NODAL THICKNESS.
+pub(super) type ShellSection = (f64, f64, shell::ShellMaterial, Option<Vec<f64>>);
+
+/// [`shell_section`] with the thickness at each node of the element when the section says
+/// NODAL THICKNESS (`*NODAL THICKNESS`, every node must have one): for S8, S8R and S6.
+pub(super) fn shell_section_nodal(model: &Model, el: &Element) -> Result<ShellSection, ModelError> {
+    let (material, thickness, offset, nodal, loc) = match property(model, el, "a *SHELL SECTION")? {
+        Property::Shell { material, thickness, offset, nodal_thickness, loc } => {
+            (*material, *thickness, *offset, *nodal_thickness, loc)
+        }
         other => return Err(wrong_property(el, "a *SHELL SECTION", other)),
+    };
+    let nodal = if nodal {
+        let h = el
+            .nodes
+            .iter()
+            .map(|&n| {
+                model.nodal_thickness.get(&n).copied().ok_or_else(|| {
+                    let id = model.nodes.get(n).map_or_else(|| format!("index {n}"), |x| model.node_name(x.id));
+                    element_error(
+                        el,
+                        format!(
+                            "{id} has no *NODAL THICKNESS, which the *SHELL SECTION, NODAL THICKNESS at {loc} \
+                             needs at every node of its elements"
+                        ),
+                    )
+                })
+            })
+            .collect::<Result<Vec<f64>, ModelError>>()?;
+        Some(h)
+    } else {
+        None
     };
     let mat = shell::ShellMaterial {
         young: constant(model, el, material, Constant::Young)?,
         poisson: constant(model, el, material, Constant::Poisson)?,
         density: constant(model, el, material, Constant::Density)?,
     };
-    Ok((thickness, offset, mat))
+    Ok((thickness, offset, mat, nodal))
 }
 
 /// A Nastran material's constant: present and finite (ρ blank is 0 there).

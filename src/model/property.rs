@@ -52,7 +52,10 @@ pub enum Property {
     /// (SPRING2) or to ground (SPRING1, `dof2` unused).
     Spring { dof1: Dof, dof2: Option<Dof>, stiffness: f64, loc: SourceLoc },
     /// `*SHELL SECTION`: thickness (m) and offset (fraction of thickness, 0 = mid-surface).
-    Shell { material: MatIdx, thickness: f64, offset: f64, loc: SourceLoc },
+    /// With `nodal_thickness` (`*SHELL SECTION, NODAL THICKNESS`) the thickness at each node
+    /// is [`crate::model::Model::nodal_thickness`]'s, interpolated over the element (S8, S8R,
+    /// S6); `thickness` is then the section line's, unused, as in CalculiX.
+    Shell { material: MatIdx, thickness: f64, offset: f64, nodal_thickness: bool, loc: SourceLoc },
     /// Stiffness and mass given as matrices in global axes, 6 DOFs per node of the element
     /// (a Nastran CONM1/CONM2 point mass with offset and inertia, a scalar spring or mass
     /// CELAS/CMASS on DOFs of a displacement system, a CBUSH): see [`MatrixProperty`].

@@ -733,7 +733,7 @@ fn bad_inputs_have_exact_messages() {
     let m = one_element(
         ElementType::S4,
         &[P1, P2, [0.0; 3], [1.0; 3]],
-        Property::Shell { material: 0, thickness: 0.01, offset: 0.0, loc: loc(9) },
+        Property::Shell { material: 0, thickness: 0.01, offset: 0.0, nodal_thickness: false, loc: loc(9) },
         None,
     );
     assert_eq!(

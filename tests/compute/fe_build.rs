@@ -46,7 +46,7 @@ impl Builder {
     }
 
     pub fn shell_section(&mut self, thickness: f64, offset: f64) -> usize {
-        self.property(Property::Shell { material: 0, thickness, offset, loc: loc(2) })
+        self.property(Property::Shell { material: 0, thickness, offset, nodal_thickness: false, loc: loc(2) })
     }
 
     pub fn beam_section(&mut self, shape: SectionShape, n1: [f64; 3]) -> usize {

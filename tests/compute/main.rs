@@ -47,6 +47,7 @@ mod shell_cylinder;
 mod shell_element;
 mod shell_errors;
 mod shell_membrane;
+mod shell_nodal_thickness;
 mod shell_plate;
 mod shell_quadratic;
 mod shell_stress;

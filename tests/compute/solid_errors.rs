@@ -134,8 +134,13 @@ fn material_constants_are_checked_with_the_material_named() {
 #[test]
 fn a_solid_needs_a_solid_section_and_a_shell_or_truss_refuses_one() {
     let mut b = one(ElementType::C3D8);
-    b.model.properties[0] =
-        Property::Shell { material: 0, thickness: 0.01, offset: 0.0, loc: crate::common::solid::loc(2) };
+    b.model.properties[0] = Property::Shell {
+        material: 0,
+        thickness: 0.01,
+        offset: 0.0,
+        nodal_thickness: false,
+        loc: crate::common::solid::loc(2),
+    };
     assert_eq!(
         error(&b),
         "test.inp:1000:1: element 1: C3D8 needs a *SOLID SECTION (material only), but its property is a *SHELL SECTION"

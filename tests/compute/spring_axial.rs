@@ -90,7 +90,16 @@ fn springa_errors_through_a_model() {
         "model.inp:7:1: spring of element 1: spring stiffness = -1 must be finite and ≥ 0"
     );
     assert_eq!(
-        run([2.0, 2.0, 3.0], Property::Shell { material: 0, thickness: 0.01, offset: 0.0, loc: loc(7) }),
+        run(
+            [2.0, 2.0, 3.0],
+            Property::Shell {
+                material: 0,
+                thickness: 0.01,
+                offset: 0.0,
+                nodal_thickness: false,
+                loc: loc(7)
+            }
+        ),
         "model.inp:1001:1: element 1: SPRINGA needs a *SPRING, but its property is a *SHELL SECTION"
     );
 }

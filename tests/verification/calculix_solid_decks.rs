@@ -25,6 +25,9 @@
 //! dloadlinIf (C3D8I, 10 fields likewise) is compared in its own test below: CalculiX's
 //! C3D8I gives its incompatible modes mass, deckspec's (as Abaqus's) condenses them.
 //!
+//! shellf and shellf2 (S8 with `*SHELL SECTION, NODAL THICKNESS`) are read and compared in
+//! `shell_nodal_thickness.rs`: ccx expands S8 into bricks, so they differ by the formulation.
+//!
 //! Of the 90 decks, these 33 are read and compared (the survey of `deckspec modes` over the
 //! folder, 2026-12-20). Three more are read but not compared here, because CalculiX expands
 //! B32R beams into C3D20R bricks and deckspec's B32R is a Timoshenko beam without warping
@@ -44,7 +47,6 @@
 //!   above) have a *STATIC step with a *CLOAD before a PERTURBATION frequency step;
 //! - not modes: `*FREQUENCY, SOLVER=MATRIXSTORAGE` (beamf4), `*MATRIX ASSEMBLE` (beamfsuper), a
 //!   fourth `*FREQUENCY` field (beamfsms);
-//! - `*SHELL SECTION, NODAL THICKNESS` (shellf, shellf2, S8);
 //! - element types: DASHPOTA (dashpot1–3, which also use SPRINGA and *EQUATION), CPE8
 //!   (spring4), US3 (freq_test), U1 (userbeam3); spring3 (SPRINGA, *EQUATION) has an NLGEOM
 //!   static step before its frequency step, largerot7 (*EQUATION) a *USER MATERIAL, rotor2
@@ -107,7 +109,7 @@ const DECKS: [&str; 33] = [
 ];
 
 /// The CYCLES/TIME column of the first EIGENVALUE OUTPUT table of a ccx `.dat` file.
-fn reference_hz(dat: &str) -> Vec<f64> {
+pub(crate) fn reference_hz(dat: &str) -> Vec<f64> {
     let mut lines = dat.lines().skip_while(|l| !l.contains("E I G E N V A L U E   O U T P U T")).skip(1);
     let mut out = Vec::new();
     for l in lines.by_ref() {

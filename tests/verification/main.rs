@@ -11,6 +11,7 @@ mod longterm_montecarlo;
 mod nastran_decks;
 mod quadratic_elements;
 mod reference;
+mod shell_nodal_thickness;
 mod solid_calculix;
 mod solid_convergence;
 mod solid_nafems;

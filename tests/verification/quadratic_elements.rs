@@ -71,7 +71,13 @@ fn frequencies(m: &Model, count: usize) -> Vec<f64> {
 /// NAFEMS prescribes; `clamped` holds uz, rx, ry on the boundary.
 fn plate(kind: ElementType, n: usize, a: f64, skew_deg: f64, h: f64, clamped: bool) -> Model {
     let mut m = steel(200e9, 0.3, 8000.0);
-    m.properties.push(Property::Shell { material: 0, thickness: h, offset: 0.0, loc: loc(2) });
+    m.properties.push(Property::Shell {
+        material: 0,
+        thickness: h,
+        offset: 0.0,
+        nodal_thickness: false,
+        loc: loc(2),
+    });
     let g = 2 * n + 1;
     let sk = skew_deg.to_radians();
     let tri = kind == ElementType::S6;

@@ -5,7 +5,10 @@
 //! Geometry: x(ξ, η, ζ) = Σ Nᵢ(ξ, η) (xᵢ + dᵢ(ζ) nᵢ), dᵢ = s + ζ h/2, with xᵢ the nodes on the
 //! reference surface, nᵢ the element's unit normal at node i (from the element's own
 //! isoparametric surface), h the thickness and s = −offset·h the position of the mid-surface
-//! from the nodes along n (`*SHELL SECTION, OFFSET`, as for S4). Displacements: u = Σ Nᵢ
+//! from the nodes along n (`*SHELL SECTION, OFFSET`, as for S4). With a thickness per node
+//! (`*SHELL SECTION, NODAL THICKNESS`) h and s are hᵢ and sᵢ = −offset·hᵢ in the sum, so the
+//! thickness is interpolated with the shape functions, h(ξ, η) = Σ Nᵢ hᵢ: the geometry of
+//! CalculiX's expansion of such a shell into bricks (nodes at xᵢ ± hᵢ/2 nᵢ). Displacements: u = Σ Nᵢ
 //! (uᵢ + dᵢ θᵢ × nᵢ), with 6 global DOFs per node (ux uy uz rx ry rz), so elements of any
 //! orientation join without transformations; straight normals, no thickness change.
 //!
@@ -44,9 +47,12 @@ pub(super) struct Curved<'a> {
     x: Vec<Vector3<f64>>,
     normals: Vec<Vector3<f64>>,
     shape: fn(f64, f64) -> Shape,
-    h: f64,
-    /// Mid-surface position from the nodes along n (m): −offset·h.
-    shift: f64,
+    /// Thickness at each node (m).
+    h: Vec<f64>,
+    /// Mid-surface position from each node along n (m): −offset·hᵢ.
+    shift: Vec<f64>,
+    /// All hᵢ equal: h(ξ, η) is h₀ exactly (no rounding of Σ Nᵢ h₀).
+    uniform: bool,
     mat: &'a ShellMaterial,
 }
 
@@ -74,7 +80,7 @@ impl<'a> Curved<'a> {
         xyz: &[[f64; 3]],
         nodes_nat: &[(f64, f64)],
         shape: fn(f64, f64) -> Shape,
-        h: f64,
+        h: &[f64],
         offset: f64,
         mat: &'a ShellMaterial,
         check: &Rule,
@@ -126,7 +132,14 @@ impl<'a> Curved<'a> {
                 return Err(ShellError::CurvedJacobian { det, xi, eta, node: None });
             }
         }
-        Ok(Self { x, normals, shape, h, shift: -offset * h, mat })
+        let uniform = h.iter().all(|&t| t == h[0]);
+        let shift = h.iter().map(|&t| -offset * t).collect();
+        Ok(Self { x, normals, shape, h: h.to_vec(), shift, uniform, mat })
+    }
+
+    /// The thickness h(ξ, η) = Σ Nᵢ hᵢ at a point with shape functions `n`.
+    fn thickness(&self, n: &[f64]) -> f64 {
+        if self.uniform { self.h[0] } else { n.iter().zip(&self.h).map(|(a, b)| a * b).sum() }
     }
 
     fn ndof(&self) -> usize {
@@ -136,17 +149,17 @@ impl<'a> Curved<'a> {
     /// Geometry at (ξ, η, ζ).
     fn point(&self, xi: f64, eta: f64, zeta: f64) -> Result<Point, ShellError> {
         let shape = (self.shape)(xi, eta);
-        let d = self.shift + 0.5 * zeta * self.h;
         let mut xa = Vector3::zeros();
         let mut xb = Vector3::zeros();
         let mut xc = Vector3::zeros();
         let mut ma = Vector3::zeros(); // mid-surface tangent (ζ-independent frame)
         for i in 0..self.x.len() {
+            let d = self.shift[i] + 0.5 * zeta * self.h[i];
             let p = self.x[i] + d * self.normals[i];
             xa += shape.dxi[i] * p;
             xb += shape.deta[i] * p;
-            xc += (0.5 * self.h * shape.n[i]) * self.normals[i];
-            ma += shape.dxi[i] * (self.x[i] + self.shift * self.normals[i]);
+            xc += (0.5 * self.h[i] * shape.n[i]) * self.normals[i];
+            ma += shape.dxi[i] * (self.x[i] + self.shift[i] * self.normals[i]);
         }
         let xmat = Matrix3::from_columns(&[xa, xb, xc]);
         let det = xmat.determinant();
@@ -166,9 +179,9 @@ impl<'a> Curved<'a> {
     /// For node i: the natural-derivative weights (along ξ, η, ζ) of a unit translation
     /// (g) and of a unit rotation's displacement field (g', times e_k × nᵢ).
     fn weights(&self, p: &Point, i: usize, zeta: f64) -> ([f64; 3], [f64; 3]) {
-        let d = self.shift + 0.5 * zeta * self.h;
+        let d = self.shift[i] + 0.5 * zeta * self.h[i];
         let s = &p.shape;
-        ([s.dxi[i], s.deta[i], 0.0], [s.dxi[i] * d, s.deta[i] * d, 0.5 * self.h * s.n[i]])
+        ([s.dxi[i], s.deta[i], 0.0], [s.dxi[i] * d, s.deta[i] * d, 0.5 * self.h[i] * s.n[i]])
     }
 
     /// Lamina strains (ε₁₁, ε₂₂, γ₁₂, γ₁₃, γ₂₃) at (ξ, η, ζ) as rows over the element DOFs,
@@ -233,11 +246,12 @@ impl<'a> Curved<'a> {
                 k += (w * det) * (b.transpose() * db);
             }
         }
-        // Drilling penalty ∫ α G h (θ·e₃ − ω)² dA at the mid-surface, dA = det X · 2/h dξ dη.
-        let kd = DRILL_ALPHA * g * self.h;
+        // Drilling penalty ∫ α G h (θ·e₃ − ω)² dA at the mid-surface, dA = det X · 2/h dξ dη
+        // (h and det X at the point: dA·h/2 = det X dξ dη, so f = w det X · 2 α G).
         for &(xi, eta, w) in drill_rule {
             let (_, d, det) = self.strain(xi, eta, 0.0)?;
-            let f = w * det * 2.0 / self.h * kd;
+            let h = self.thickness(&(self.shape)(xi, eta).n);
+            let f = w * det * 2.0 / h * (DRILL_ALPHA * g * h);
             for a in 0..ndof {
                 if d[a] == 0.0 {
                     continue;
@@ -253,15 +267,16 @@ impl<'a> Curved<'a> {
 
     /// Consistent mass (6n × 6n, global) with the rule `rule`.
     pub(super) fn mass(&self, rule: &Rule) -> Result<DMatrix<f64>, ShellError> {
-        let rho_h = self.mat.density * self.h;
-        let rho_i = self.mat.density * self.h.powi(3) / 12.0;
         let nn = self.x.len();
         let ndof = self.ndof();
         let mut m = DMatrix::zeros(ndof, ndof);
         for &(xi, eta, w) in rule {
             let p = self.point(xi, eta, 0.0)?;
-            let da = w * p.det * 2.0 / self.h;
-            // u_mid = Σ Nᵢ (uᵢ + s θᵢ × nᵢ), θ = Σ Nᵢ θᵢ: rows (3) over the DOFs.
+            let h = self.thickness(&p.shape.n);
+            let rho_h = self.mat.density * h;
+            let rho_i = self.mat.density * h.powi(3) / 12.0;
+            let da = w * p.det * 2.0 / h;
+            // u_mid = Σ Nᵢ (uᵢ + sᵢ θᵢ × nᵢ), θ = Σ Nᵢ θᵢ: rows (3) over the DOFs.
             let mut nu = DMatrix::zeros(3, ndof);
             for i in 0..nn {
                 let ni = p.shape.n[i];
@@ -269,7 +284,7 @@ impl<'a> Curved<'a> {
                     nu[(k, 6 * i + k)] = ni;
                     let mut ek = Vector3::zeros();
                     ek[k] = 1.0;
-                    let lever = ek.cross(&self.normals[i]) * (self.shift * ni);
+                    let lever = ek.cross(&self.normals[i]) * (self.shift[i] * ni);
                     for r in 0..3 {
                         nu[(r, 6 * i + 3 + k)] = lever[r];
                     }

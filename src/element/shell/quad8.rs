@@ -79,11 +79,13 @@ fn shape(xi: f64, eta: f64) -> Shape {
 
 fn element<'a>(
     xyz: &[[f64; 3]; 8],
-    h: f64,
+    h: &[f64; 8],
     offset: f64,
     mat: &'a ShellMaterial,
 ) -> Result<Curved<'a>, ShellError> {
-    validate_section(h, offset, mat)?;
+    for &t in h {
+        validate_section(t, offset, mat)?;
+    }
     Curved::new(xyz, &NODES, shape, h, offset, mat, &GAUSS3)
 }
 
@@ -96,11 +98,28 @@ pub fn quad8_offset(
     mat: &ShellMaterial,
     reduced: bool,
 ) -> Result<ElementMatrices, ShellError> {
-    let el = element(xyz, h, offset, mat)?;
+    let el = element(xyz, &[h; 8], offset, mat)?;
     let rule: &Rule = if reduced { &GAUSS2 } else { &GAUSS3 };
     let k = el.stiffness(rule, &GAUSS3)?;
     let m = el.mass(&GAUSS3)?;
     Ok(ElementMatrices { k, m })
+}
+
+/// [`quad8_offset`] with a thickness per node (`*SHELL SECTION, NODAL THICKNESS`), h(ξ, η)
+/// = Σ Nᵢ hᵢ; HRZ-lumped mass with `lumped`. Equal to [`quad8_offset`] when all hᵢ are equal.
+pub fn quad8_nodal(
+    xyz: &[[f64; 3]; 8],
+    h: &[f64; 8],
+    offset: f64,
+    mat: &ShellMaterial,
+    reduced: bool,
+    lumped: bool,
+) -> Result<ElementMatrices, ShellError> {
+    let el = element(xyz, h, offset, mat)?;
+    let rule: &Rule = if reduced { &GAUSS2 } else { &GAUSS3 };
+    let k = el.stiffness(rule, &GAUSS3)?;
+    let m = el.mass(&GAUSS3)?;
+    Ok(ElementMatrices { k, m: if lumped { lump_hrz(&m) } else { m } })
 }
 
 /// [`quad8_offset`] with HRZ-lumped mass.
@@ -125,7 +144,7 @@ pub fn quad8_stress_operator(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<nalgebra::DMatrix<f64>, ShellError> {
-    element(xyz, h, offset, mat)?.stress_operator(0.0, 0.0)
+    element(xyz, &[h; 8], offset, mat)?.stress_operator(0.0, 0.0)
 }
 
 /// The lamina frame (columns e₁, e₂, e₃) at the centroid, as used by the stress operator.
@@ -135,5 +154,5 @@ pub fn quad8_frame(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<nalgebra::Matrix3<f64>, ShellError> {
-    element(xyz, h, offset, mat)?.frame(0.0, 0.0)
+    element(xyz, &[h; 8], offset, mat)?.frame(0.0, 0.0)
 }

@@ -60,11 +60,13 @@ fn shape(r: f64, s: f64) -> Shape {
 
 fn element<'a>(
     xyz: &[[f64; 3]; 6],
-    h: f64,
+    h: &[f64; 6],
     offset: f64,
     mat: &'a ShellMaterial,
 ) -> Result<Curved<'a>, ShellError> {
-    validate_section(h, offset, mat)?;
+    for &t in h {
+        validate_section(t, offset, mat)?;
+    }
     Curved::new(xyz, &NODES, shape, h, offset, mat, &TRI6)
 }
 
@@ -76,11 +78,26 @@ pub fn tri6_offset(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<ElementMatrices, ShellError> {
-    let el = element(xyz, h, offset, mat)?;
+    let el = element(xyz, &[h; 6], offset, mat)?;
     let rule: &Rule = &TRI3;
     let k = el.stiffness(rule, &TRI6)?;
     let m = el.mass(&TRI6)?;
     Ok(ElementMatrices { k, m })
+}
+
+/// [`tri6_offset`] with a thickness per node (`*SHELL SECTION, NODAL THICKNESS`), h(r, s) =
+/// Σ Nᵢ hᵢ; HRZ-lumped mass with `lumped`. Equal to [`tri6_offset`] when all hᵢ are equal.
+pub fn tri6_nodal(
+    xyz: &[[f64; 3]; 6],
+    h: &[f64; 6],
+    offset: f64,
+    mat: &ShellMaterial,
+    lumped: bool,
+) -> Result<ElementMatrices, ShellError> {
+    let el = element(xyz, h, offset, mat)?;
+    let k = el.stiffness(&TRI3, &TRI6)?;
+    let m = el.mass(&TRI6)?;
+    Ok(ElementMatrices { k, m: if lumped { lump_hrz(&m) } else { m } })
 }
 
 /// [`tri6_offset`] with HRZ-lumped mass.
@@ -104,7 +121,7 @@ pub fn tri6_stress_operator(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<nalgebra::DMatrix<f64>, ShellError> {
-    element(xyz, h, offset, mat)?.stress_operator(1.0 / 3.0, 1.0 / 3.0)
+    element(xyz, &[h; 6], offset, mat)?.stress_operator(1.0 / 3.0, 1.0 / 3.0)
 }
 
 /// The lamina frame (columns e₁, e₂, e₃) at the centroid, as used by the stress operator.
@@ -114,5 +131,5 @@ pub fn tri6_frame(
     offset: f64,
     mat: &ShellMaterial,
 ) -> Result<nalgebra::Matrix3<f64>, ShellError> {
-    element(xyz, h, offset, mat)?.frame(1.0 / 3.0, 1.0 / 3.0)
+    element(xyz, &[h; 6], offset, mat)?.frame(1.0 / 3.0, 1.0 / 3.0)
 }

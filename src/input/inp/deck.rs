@@ -442,6 +442,7 @@ impl Reader {
             | "BEAM GENERAL SECTION"
             | "SOLID SECTION"
             | "SHELL SECTION"
+            | "NODAL THICKNESS"
             | "MASS"
             | "ROTARY INERTIA"
             | "SPRING" => {

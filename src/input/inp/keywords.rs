@@ -201,7 +201,7 @@ const KEYWORDS: &[(&str, Class)] = &[
     ("NCOPY", Class::Refuse),
     ("ELGEN", Class::Refuse),
     ("ELCOPY", Class::Refuse),
-    ("NODAL THICKNESS", Class::Refuse),
+    ("NODAL THICKNESS", Class::Read),
     ("NORMAL", Class::Refuse),
     ("PRE-TENSION SECTION", Class::Refuse),
     ("CONNECTOR SECTION", Class::Refuse),

@@ -90,6 +90,12 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
         section(s, &mat_map, &no_compression, &mut assigned_by, &mut model)?;
     }
     masses_and_springs(&deck, &mut assigned_by, &mut model)?;
+    // `*NODAL THICKNESS`: a later line for the same node replaces an earlier one.
+    for t in &deck.nodal_thickness {
+        for n in target_nodes(&model, &node_map, &t.target, "*NODAL THICKNESS")? {
+            model.nodal_thickness.insert(n, t.thickness);
+        }
+    }
 
     if let Some(e) = model.elements.iter().find(|e| e.property.is_none()) {
         return Err(err(

@@ -78,7 +78,16 @@ pub(crate) enum SectionData {
     Shell {
         thickness: f64,
         offset: f64,
+        /// `NODAL THICKNESS`: the thickness at each node from `*NODAL THICKNESS`.
+        nodal: bool,
     },
+}
+
+/// One `*NODAL THICKNESS` data line: a node or node set and its thickness (m).
+#[derive(Clone)]
+pub(crate) struct RawNodalThickness {
+    pub target: Target,
+    pub thickness: f64,
 }
 
 /// `*BEAM SECTION`, `*BEAM GENERAL SECTION`, `*SOLID SECTION`, `*SHELL SECTION`.
@@ -224,6 +233,7 @@ pub(crate) struct Deck {
     pub equations: Vec<RawEquation>,
     pub surfaces: Vec<RawSurface>,
     pub couplings: Vec<RawCoupling>,
+    pub nodal_thickness: Vec<RawNodalThickness>,
     pub modes_requested: Option<Located<usize>>,
     /// The band of the `*FREQUENCY` data line, when it gives bounds.
     pub frequency_band: Option<FrequencyBand>,

@@ -5,8 +5,8 @@
 use super::super::lexer::{DataLine, Field, Keyword, normalise, squash};
 use super::super::values::{at_most, err_at, id, positive, real, real_or};
 use super::{
-    RawMass, RawRotary, RawSection, RawSpring, Reader, SectionData, SetEntry, SetOp, check_params, dof,
-    plural, reject_params, upper,
+    RawMass, RawNodalThickness, RawRotary, RawSection, RawSpring, Reader, SectionData, SetEntry, SetOp,
+    check_params, dof, plural, reject_params, target, upper,
 };
 use crate::model::{ModelError, SectionShape};
 
@@ -146,7 +146,12 @@ impl Reader {
             "SHELL SECTION" => {
                 // Local material axes do not change an isotropic material; the integration rule
                 // through the thickness is checked with the number of points below.
-                check_params(kw, &["ELSET", "MATERIAL", "OFFSET"], &["ORIENTATION", "SECTION INTEGRATION"])?;
+                check_params(
+                    kw,
+                    &["ELSET", "MATERIAL", "OFFSET", "NODAL THICKNESS"],
+                    &["ORIENTATION", "SECTION INTEGRATION"],
+                )?;
+                let nodal = kw.param("NODAL THICKNESS").is_some();
                 let (elset, material) = (upper(kw.required("ELSET")?), upper(kw.required("MATERIAL")?));
                 let sent = format!("{entity} ELSET={}", elset.text);
                 let offset = match kw.optional("OFFSET") {
@@ -186,7 +191,7 @@ impl Reader {
                     }
                 }
                 at_most(line, 2, &sent, "the thickness and the number of integration points")?;
-                let data = SectionData::Shell { thickness, offset };
+                let data = SectionData::Shell { thickness, offset, nodal };
                 self.deck.sections.push(RawSection {
                     keyword: entity,
                     loc: kw.loc.clone(),
@@ -194,6 +199,42 @@ impl Reader {
                     material,
                     data,
                 });
+            }
+            "NODAL THICKNESS" => {
+                // CalculiX: node or node set, thickness (and a second one, see below).
+                check_params(kw, &[], &[])?;
+                if let Some(p) = &self.part {
+                    return Err(ModelError::new(
+                        Some(&kw.loc),
+                        Some(entity),
+                        format!(
+                            "not read inside *PART {} yet: write it in the assembly or a flat deck",
+                            p.written
+                        ),
+                    ));
+                }
+                for line in lines {
+                    let t = target(&line.fields[0], &entity, "node or node set")?;
+                    let Some(f) = line.fields.get(1).filter(|f| !f.text.is_empty()) else {
+                        return Err(ModelError::new(
+                            Some(&line.loc),
+                            Some(entity.clone()),
+                            "missing thickness",
+                        ));
+                    };
+                    let thickness = positive(f, &entity, "thickness")?;
+                    at_most(
+                        line,
+                        2,
+                        &entity,
+                        "the node or node set and the shell's thickness (CalculiX's second thickness is for \
+                         plane elements and beams, which deckspec does not give a nodal thickness)",
+                    )?;
+                    self.deck.nodal_thickness.push(RawNodalThickness { target: t, thickness });
+                }
+                if lines.is_empty() {
+                    return Err(missing("node or node set, thickness"));
+                }
             }
             "MASS" => {
                 check_params(kw, &["ELSET"], &[])?;

@@ -179,7 +179,7 @@ pub(super) fn section(
                 }
             }
         }
-        SectionData::Shell { thickness, offset } => {
+        SectionData::Shell { thickness, offset, nodal } => {
             if no_compression[mat] {
                 model.warnings.push(Diagnostic::warning(
                     Some(&s.loc),
@@ -190,8 +190,13 @@ pub(super) fn section(
                     ),
                 ));
             }
-            let p =
-                Property::Shell { material: mat, thickness: *thickness, offset: *offset, loc: s.loc.clone() };
+            let p = Property::Shell {
+                material: mat,
+                thickness: *thickness,
+                offset: *offset,
+                nodal_thickness: *nodal,
+                loc: s.loc.clone(),
+            };
             (
                 p,
                 &[

@@ -107,8 +107,13 @@ pub(super) fn quadratic_plates<'a>(b: &mut Builder<'a>, props: &IdMap<Prop<'a>>)
                     format!("non-structural mass on a {name} (element {eid}) is not supported yet"),
                 ));
             }
-            let prop =
-                Property::Shell { material: sh.mat.idx, thickness: sh.t, offset: 0.0, loc: f.card_loc() };
+            let prop = Property::Shell {
+                material: sh.mat.idx,
+                thickness: sh.t,
+                offset: 0.0,
+                nodal_thickness: false,
+                loc: f.card_loc(),
+            };
             let kind = if n == 8 { ElementType::S8R } else { ElementType::S6 };
             add_element(b, &f, eid, kind, nodes, prop);
             in_property_set(b, pid);
