@@ -191,7 +191,8 @@ pub fn reactions_with(
 }
 
 /// Section forces at both ends of a beam (N, V1, V2, T, M1, M2 in the element frame, 12
-/// outputs named `element E end1 N`, …) or the axial force of a truss (`element E N`).
+/// outputs named `element E end1 N`, …; a B32/B32R gives 18, the middle node's six after
+/// the ends': [`beam3_forces`]) or the axial force of a truss (`element E N`).
 pub fn element_forces(
     model: &Model,
     analysis: &ModalAnalysis,
@@ -199,6 +200,9 @@ pub fn element_forces(
 ) -> Result<Vec<OutputCoefficients>, ModelError> {
     use crate::model::{ElementType, Property};
     let el = &model.elements[e];
+    if matches!(el.kind, ElementType::B32 | ElementType::B32R) {
+        return beam3_forces(model, analysis, e);
+    }
     let rotation = match (el.kind, el.property.and_then(|p| model.properties.get(p))) {
         (ElementType::B31 | ElementType::B33, Some(Property::Beam { n1, .. })) => {
             crate::element::transform::beam_frame(model, e, *n1)?.rotation()
@@ -271,6 +275,40 @@ pub fn element_forces(
             direct: [0.0; 6],
         })
         .collect())
+}
+
+/// Section forces of a B32/B32R beam (N, V1, V2, T, M1, M2 in the frame (t, n1, n2) of its
+/// orientation at each point, [`crate::element::beam3_section_force_operator`]): 18 outputs
+/// `element E end1 N` … `end1 M2`, `end2 …`, then `mid …` (the middle node), so that the
+/// first twelve are ordered as a B31's. The ends as B31's (−f₁ and +f₃ of f = K u, forces on
+/// the positive face of a cut); the middle from the section stiffness and the strains at the
+/// two Barlow points, interpolated to the middle node.
+fn beam3_forces(
+    model: &Model,
+    analysis: &ModalAnalysis,
+    e: ElemIdx,
+) -> Result<Vec<OutputCoefficients>, ModelError> {
+    let s = crate::element::beam3_section_force_operator(model, e)?;
+    let el = &model.elements[e];
+    let modal_u = element_modal_displacements(analysis, el, 6);
+    let names = ["N", "V1", "V2", "T", "M1", "M2"];
+    let id = el.id.0;
+    // operator rows: end 1, middle, end 2
+    let order = [(0usize, "end1"), (2, "end2"), (1, "mid")];
+    let mut out = Vec::with_capacity(18);
+    for (slot, label) in order {
+        for (c, name) in names.iter().enumerate() {
+            let r = 6 * slot + c;
+            out.push(OutputCoefficients {
+                name: format!("element {id} {label} {name}"),
+                quantity: if c < 3 { Quantity::Force } else { Quantity::Moment },
+                derivative: 0,
+                modal: modal_u.iter().map(|u| (0..u.len()).map(|j| s[(r, j)] * u[j]).sum()).collect(),
+                direct: [0.0; 6],
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// Weights w on an element end's section forces (N, V1, V2, T, M1, M2: the order of

@@ -4,6 +4,7 @@
 
 mod common;
 
+mod beam3_outputs;
 mod beam_quadratic;
 mod beam_sections;
 mod beam_stress;
@@ -50,6 +51,7 @@ mod shell_membrane;
 mod shell_nodal_thickness;
 mod shell_plate;
 mod shell_quadratic;
+mod shell_quadratic_stress;
 mod shell_stress;
 mod solid_assembly;
 mod solid_element;
