@@ -33,8 +33,11 @@
 //! B32R beams into C3D20R bricks and deckspec's B32R is a Timoshenko beam without warping
 //! (measured f1 … f5, deckspec against ccx): boxprofile −2.0, −1.6, −4.1, −3.3, −12.8 %;
 //! simplebeampipe3 −0.8, −0.8, −1.0, −1.0, −1.2 %; uprofile (an open U section, whose
-//! torsion and warping the bricks resolve) −1.9, −0.9, −52, −60, −49 %. Who is right there
-//! is not settled by this test. The others are refused with a clear error, for these reasons:
+//! torsion and warping the bricks resolve) −1.9, −0.9, −52, −60, −49 %. For uprofile that
+//! was index against index: matched mode by mode, its bending modes agree to 2.2 % and its
+//! torsion mode (deckspec's Saint-Venant 39.0 Hz, Vlasov's 37–46 Hz) has no counterpart in
+//! ccx below 198 Hz (`uprofile_bending_modes_agree_with_calculix_and_torsion_is_saint_venant`).
+//! boxprofile and simplebeampipe3 are not settled. The others are refused with a clear error, for these reasons:
 //! - constraints not implemented yet: `*TIE` (beamptied7, fullseg, segdyn,
 //!   segment, segmentbeam, segmentface, segmentmass, segmentnum, segmentsuper, segmenttemp,
 //!   segmenttet, segmenttetsms, segststate, sens_freq_disp_cyc_explicit/implicit),
@@ -232,4 +235,52 @@ fn dloadlinif_c3d8i_differs_from_calculix_by_the_mass_of_its_incompatible_modes_
         let tol = if i == 0 { 1e-5 } else { 2e-6 };
         assert!(r.abs() <= tol, "CalculiX's C3D8I, mode {}: {theirs:?}", i + 1);
     }
+}
+
+/// uprofile (B32R, 5 elements, a 1000 mm cantilever of a 25 × 50 mm BOX whose wall t1 is
+/// 1e-4 mm: an open channel, walls 3 mm; E = 70000 MPa, ν = 0.3, ρ = 7.85e-9 t/mm³).
+/// Compared mode by mode, not index by index: deckspec's modes 1, 2, 4, 6 are the bending
+/// modes (mass participation in x or y), and ccx's first four frequencies match them at
+/// −1.9, −0.9, −2.2, −2.2 % (deckspec/ccx − 1, measured), so ccx's torsion mode, if it is
+/// among its twelve, lies above 198 Hz; deckspec's third mode (39.006 Hz, no participation) is the Saint-Venant torsion
+/// mode f = (1/4L)√(GJ/ρIp) = 38.87 Hz with the channel's J = Σ s t³/3 = 846 mm⁴ and its
+/// polar moment about the centroid Ip = 120045 mm⁴ (mid-line 47 × 23.5 mm). Vlasov's
+/// theory with the warping constant Γ = t b³ h² (3b + 2h)/(12 (6b + h)) = 6.27e6 mm⁶,
+/// warping held at the root (kL = 7.2), gives 45.7 Hz (uncoupled, Ip about the centroid;
+/// 37.3 Hz about the shear centre), so deckspec's beam without warping is 15 % low there,
+/// and ccx's expansion into C3D20R bricks across the section, which cannot warp as the
+/// open channel does, is far too stiff in torsion (above 198 Hz). Neither is right for the
+/// torsion of an open section; the bending modes agree. Index-by-index, the −52 … −60 % of
+/// the earlier survey came from comparing deckspec's torsion modes with ccx's bending modes.
+#[test]
+fn uprofile_bending_modes_agree_with_calculix_and_torsion_is_saint_venant() {
+    let name = "uprofile";
+    let model = read_inp(Path::new(&format!("{DIR}/{name}.inp"))).expect("read");
+    let want = reference_hz(&std::fs::read_to_string(format!("{DIR}/{name}.dat.ref")).expect("dat.ref"));
+    let opts = ModalOptions { eigen: EigenOptions { modes: 6, ..EigenOptions::default() }, reference: None };
+    let a = analyse(&model, &opts).expect("modes");
+    let f: Vec<f64> = (0..6).map(|i| a.frequency_hz(i)).collect();
+    let measured = [(0, 0, -1.89e-2), (1, 1, -8.65e-3), (3, 2, -2.18e-2), (5, 3, -2.19e-2)];
+    for (ours, theirs, m) in measured {
+        let r = f[ours] / want[theirs] - 1.0;
+        assert!(
+            (r - m).abs() <= 0.005 * m.abs() + 1e-6,
+            "deckspec mode {} vs ccx {}: {r:.4e}",
+            ours + 1,
+            theirs + 1
+        );
+    }
+    // Saint-Venant torsion of the channel, closed form; the 5 B32R elements and the walls'
+    // corner overlaps in deckspec's section constants account for the 0.35 % measured
+    let (e, nu, rho, l) = (70000.0_f64, 0.3, 7.85e-9, 1000.0);
+    let (t, h, b) = (3.0_f64, 47.0, 23.5);
+    let j = (h + 2.0 * b) * t.powi(3) / 3.0;
+    let xbar = b * b / (2.0 * b + h);
+    let i22 = t * h.powi(3) / 12.0 + 2.0 * b * t * (h / 2.0).powi(2);
+    let i11 = h * t * xbar * xbar + 2.0 * (t * b.powi(3) / 12.0 + b * t * (b / 2.0 - xbar).powi(2));
+    let st_venant = (e / (2.0 * (1.0 + nu)) * j / (rho * (i11 + i22))).sqrt() / (4.0 * l);
+    assert!((f[2] / st_venant - 1.0).abs() <= 0.01, "torsion {} Hz vs {st_venant} Hz", f[2]);
+    // ccx has no mode between its second (32.2 Hz) and third (81.3 Hz, bending) where the
+    // torsion mode of the channel lies (37–46 Hz by Vlasov's theory, 39.0 in deckspec)
+    assert!(!want.iter().any(|&w| (35.0..75.0).contains(&w)), "ccx lists a mode in 35–75 Hz: {want:?}");
 }
