@@ -321,13 +321,33 @@ pub fn sym_upper_mul_block(a: &SparseColMat<usize, f64>, x: faer::MatRef<'_, f64
         "sym_upper_mul_block: shape mismatch"
     );
     if x.ncols() <= 4 {
-        sym_upper_mul_interleaved::<4>(a, x, y);
+        sym_upper_mul_interleaved::<4, false>(a, x, y);
     } else {
-        sym_upper_mul_interleaved::<8>(a, x, y);
+        sym_upper_mul_interleaved::<8, false>(a, x, y);
     }
 }
 
-fn sym_upper_mul_interleaved<const W: usize>(
+/// [`sym_upper_mul_block`] with the absolute values of A's entries, |A| X, without a copy of
+/// A (the rounding scale of A X in the residual checks); |a_ij| is exact, so the result is
+/// the same as the product with an |A| built entry by entry.
+pub fn sym_upper_abs_mul_block(
+    a: &SparseColMat<usize, f64>,
+    x: faer::MatRef<'_, f64>,
+    y: faer::MatMut<'_, f64>,
+) {
+    let n = a.ncols();
+    assert!(
+        x.nrows() == n && y.nrows() == n && x.ncols() == y.ncols(),
+        "sym_upper_abs_mul_block: shape mismatch"
+    );
+    if x.ncols() <= 4 {
+        sym_upper_mul_interleaved::<4, true>(a, x, y);
+    } else {
+        sym_upper_mul_interleaved::<8, true>(a, x, y);
+    }
+}
+
+fn sym_upper_mul_interleaved<const W: usize, const ABS: bool>(
     a: &SparseColMat<usize, f64>,
     x: faer::MatRef<'_, f64>,
     mut y: faer::MatMut<'_, f64>,
@@ -354,7 +374,7 @@ fn sym_upper_mul_interleaved<const W: usize>(
             // sorted upper storage: the diagonal, when stored, is the column's last entry
             // (duplicates of it, if any, are caught by the branch below)
             if end > start && row_idx[end - 1] == j {
-                let v = val[end - 1];
+                let v = if ABS { val[end - 1].abs() } else { val[end - 1] };
                 for c in 0..W {
                     acc[c] += v * xj[c];
                 }
@@ -362,7 +382,7 @@ fn sym_upper_mul_interleaved<const W: usize>(
             }
             for p in start..end {
                 let i = row_idx[p];
-                let v = val[p];
+                let v = if ABS { val[p].abs() } else { val[p] };
                 if i == j {
                     for c in 0..W {
                         acc[c] += v * xj[c];

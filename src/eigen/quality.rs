@@ -3,7 +3,7 @@
 //! returned pair must meet.
 
 use super::{EigenError, FLOOR_TOL, ModeSet};
-use crate::assembly::{SystemMatrices, sym_upper_diagonal, sym_upper_mul_block};
+use crate::assembly::{SystemMatrices, sym_upper_abs_mul_block, sym_upper_diagonal, sym_upper_mul_block};
 
 /// Largest relative residual ‖Kφ − λMφ‖ / max(‖Kφ‖, |λ|‖Mφ‖) a returned eigenpair may have
 /// ([`ModeSet::residual`]). Converged pairs sit far below it (≤ 1e-9 on the sample cranes,
@@ -100,21 +100,27 @@ pub fn residuals(
 ) -> (Vec<f64>, Vec<f64>, faer::Mat<f64>) {
     let n = sys.n();
     let v = lambda.len();
-    let mut kphi = faer::Mat::<f64>::zeros(n, v);
-    let mut mphi = faer::Mat::<f64>::zeros(n, v);
-    sym_upper_mul_block(&sys.k, phi.as_ref(), kphi.as_mut());
-    sym_upper_mul_block(&sys.m, phi.as_ref(), mphi.as_mut());
-    // |K||φ| and |M||φ|: the scale of the rounding in Kφ and Mφ
-    let abs = |a: &faer::sparse::SparseColMat<usize, f64>| {
-        let mut a = a.clone();
-        a.val_mut().iter_mut().for_each(|x| *x = x.abs());
-        a
-    };
+    // Kφ, Mφ and the rounding scales |K||φ|, |M||φ|: four independent products, two at a time
+    // on the two cores (each product is the same whichever thread computes it).
     let phi_abs = faer::Mat::<f64>::from_fn(n, v, |i, j| phi[(i, j)].abs());
-    let mut kabs = faer::Mat::<f64>::zeros(n, v);
-    let mut mabs = faer::Mat::<f64>::zeros(n, v);
-    sym_upper_mul_block(&abs(&sys.k), phi_abs.as_ref(), kabs.as_mut());
-    sym_upper_mul_block(&abs(&sys.m), phi_abs.as_ref(), mabs.as_mut());
+    let product = |a: &faer::sparse::SparseColMat<usize, f64>, x: faer::MatRef<'_, f64>, abs: bool| {
+        let mut y = faer::Mat::<f64>::zeros(n, v);
+        if abs {
+            sym_upper_abs_mul_block(a, x, y.as_mut());
+        } else {
+            sym_upper_mul_block(a, x, y.as_mut());
+        }
+        y
+    };
+    let ((kphi, mphi), (kabs, mabs)) = rayon::join(
+        || rayon::join(|| product(&sys.k, phi.as_ref(), false), || product(&sys.m, phi.as_ref(), false)),
+        || {
+            rayon::join(
+                || product(&sys.k, phi_abs.as_ref(), true),
+                || product(&sys.m, phi_abs.as_ref(), true),
+            )
+        },
+    );
     let mut residual = Vec::with_capacity(v);
     let mut m_norm = Vec::with_capacity(v);
     for j in 0..v {
