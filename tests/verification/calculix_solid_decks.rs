@@ -38,12 +38,14 @@
 //! torsion mode (deckspec's Saint-Venant 39.0 Hz, Vlasov's 37–46 Hz) has no counterpart in
 //! ccx below 198 Hz (`uprofile_bending_modes_agree_with_calculix_and_torsion_is_saint_venant`).
 //! boxprofile and simplebeampipe3 are not settled. The others are refused with a clear error, for these reasons:
-//! - constraints not implemented yet: `*TIE` (beamptied7, fullseg, segdyn,
-//!   segment, segmentbeam, segmentface, segmentmass, segmentnum, segmentsuper, segmenttemp,
-//!   segmenttet, segmenttetsms, segststate, sens_freq_disp_cyc_explicit/implicit),
-//!   `*CONTACT PAIR` (beamptied3–6, potied), `*TRANSFORM` (multistage, multistage_radial, ringfcontact1–5, segmentbeam2);
+//! - cyclic symmetry: `*TIE, CYCLIC SYMMETRY` (fullseg, segdyn, segment, segmentbeam,
+//!   segmentface, segmentmass, segmentnum, segmentsuper, segmenttemp, segmenttet,
+//!   segmenttetsms, segststate, sens_freq_disp_cyc_explicit/implicit; `*TIE` itself is read
+//!   since #17, see `calculix_tie_decks.rs`), `*CONTACT PAIR` (beamptied3–6, potied),
+//!   `*TRANSFORM` (multistage, multistage_radial, ringfcontact1–5, segmentbeam2);
 //! - prestress: an NLGEOM static step before the frequency step (beamdynamic2, beampisof,
-//!   rotor), a PERTURBATION frequency step after loads on solids (beamf2, beamf3: read as a
+//!   rotor, and beamptied7, whose tie is read: `calculix_tie_decks.rs` compares it with that
+//!   step taken out), a PERTURBATION frequency step after loads on solids (beamf2, beamf3: read as a
 //!   preload since #19, then refused, the stress stiffness of solids is not implemented);
 //! - material: orthotropic `*ELASTIC` (acou3, sens_freq_orien), temperature tables (beamft);
 //! - prestress of solids: beam_sens_freq_coord2 and 3 (C3D8 with 10 node fields, read as
