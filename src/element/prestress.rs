@@ -5,10 +5,12 @@ use nalgebra::DMatrix;
 
 use super::beam::BeamTheory;
 use super::build::truss_element;
-use super::inputs::{beam_parts, beam3_of, shell_section, truss_parts};
+use super::inputs::{beam_parts, beam3_of, shell_section, solid_input, truss_parts};
 use super::transform::element_error;
 use super::{ElementMatrices, beam, element_matrices_in, shell, to_dynamic, transform, truss};
 use crate::model::{ElemIdx, Element, ElementType, MassFormulation, Model, ModelError, Property};
+
+mod solid;
 
 /// The stress resultants an element's stress stiffness is made of.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -25,6 +27,9 @@ pub enum ElementStress {
     /// 2 × 2 Gauss points ((−,−), (+,−), (+,+), (−,+) at ±1/√3) or of an S3 (one, constant),
     /// in the element frame (e1, e2 of `shell::quad_frame` / `shell::tri_frame`).
     Membrane(Vec<[f64; 3]>),
+    /// Cauchy stress (σxx, σyy, σzz, τxy, τxz, τyz) (Pa, global axes) of a solid at the points
+    /// of its stiffness rule (the mean stress, one value, for C3D8R; `prestress::solid`).
+    Solid(Vec<[f64; 6]>),
 }
 
 /// [`element_matrices_in`] without the requirement that a cable (`*NO COMPRESSION`) carry an
@@ -77,7 +82,8 @@ pub fn initial_stress(model: &Model, e: ElemIdx, size: f64) -> Result<ElementStr
 /// The stress resultants of element `e` in the linear static state whose displacements at
 /// the element's nodes are `u` (6 per node, global axes, m and rad; the initial stress not
 /// included): the axial force EA·ε of trusses and two-node beams (of the centroidal line),
-/// at the Gauss points of B32/B32R, the membrane resultants of S4/S4R/S3 at their points.
+/// at the Gauss points of B32/B32R, the membrane resultants of S4/S4R/S3 at their points,
+/// the stress of solids at the points of their stiffness rule (`prestress::solid`).
 /// Point masses and springs have none. The quadratic shells (S8, S8R, S6) are not done yet:
 /// one the static state strains is an error naming it (its stress stiffness would otherwise
 /// be silently missing from the modes).
@@ -124,17 +130,14 @@ pub fn static_stress(model: &Model, e: ElemIdx, u: &[f64], size: f64) -> Result<
         | ElementType::C3D15
         | ElementType::C3D20
         | ElementType::C3D20R => {
-            if strained {
-                return Err(element_error(
-                    el,
-                    format!(
-                        "the static state strains this {} solid, and the stress stiffness of solids is not \
-                         implemented yet: prestressed modes of models whose solids carry load are refused",
-                        el.kind.name()
-                    ),
-                ));
+            if !strained {
+                return Ok(ElementStress::None);
             }
-            ElementStress::None
+            let (el, xyz, mat) = solid_input(model, e)?;
+            ElementStress::Solid(
+                solid::point_stresses(el.kind, &xyz, &mat, u)
+                    .map_err(|err| element_error(el, err.to_string()))?,
+            )
         }
         ElementType::S4 | ElementType::S4R | ElementType::S3 => {
             let (el, xyz) = transform::element_nodes(model, e)?;
@@ -192,7 +195,8 @@ fn not_prestressable(el: &Element, card: &str) -> ModelError {
 /// torsion term N·Ip/(A·L) ([`beam::beam_geometric_global`]); B32/B32R the same form at their
 /// Gauss points ([`beam3::Beam3::geometric`](super::beam3::Beam3::geometric)); S4/S4R/S3 shells the membrane form
 /// ∫ Σ N_αβ (∂u/∂x_α)·(∂u/∂x_β) dA over all three displacement components of the flat
-/// element (bilinear / linear interpolation; the rotations do not enter). For beams only the
+/// element (bilinear / linear interpolation; the rotations do not enter); solids
+/// δ_ij ∫ ∇N_aᵀ σ ∇N_b dV with their stiffness rule (`prestress::solid`). For beams only the
 /// axial force enters: end moments and
 /// shear forces of the static state do not (the usual first-order stress stiffness of
 /// frames, exact for columns and cables, an approximation for beams bent by the preload).
@@ -232,6 +236,10 @@ pub fn stress_stiffness(
                 shell::quad4_stress_stiffness(&[p(0), p(1), p(2), p(3)], thickness, offset, &mat, res)
             };
             result.map_err(|err| element_error(el, err.to_string()))?
+        }
+        (kind, ElementStress::Solid(stresses)) if kind.is_solid() => {
+            let (el, xyz, _) = solid_input(model, e)?;
+            solid::geometric(el.kind, &xyz, stresses).map_err(|err| element_error(el, err.to_string()))?
         }
         (kind, s) => {
             return Err(element_error(

@@ -444,8 +444,9 @@ fn a_loaded_offset_shell_and_a_loaded_quadratic_shell_are_refused() {
 }
 
 #[test]
-fn a_loaded_solid_and_a_loaded_nastran_bar_are_refused_by_name() {
-    // a C3D8 cube on its base under gravity: the stress stiffness of solids is not implemented
+fn a_loaded_solid_runs_and_a_loaded_nastran_bar_is_refused_by_name() {
+    // a C3D8 cube on its base under gravity: its stress stiffness now enters (issue #19), and
+    // the base reactions carry its weight ρ g V (V = 1 m³) to rounding
     let deck = "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n6,1,0,1\n7,1,1,1\n8,0,1,1\n\
                 *ELEMENT, TYPE=C3D8, ELSET=CUBE\n1, 1, 2, 3, 4, 5, 6, 7, 8\n\
                 *MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n\
@@ -453,12 +454,10 @@ fn a_loaded_solid_and_a_loaded_nastran_bar_are_refused_by_name() {
                 *BOUNDARY\n1, 1, 3\n2, 1, 3\n3, 1, 3\n4, 1, 3\n*STEP\n*FREQUENCY\n2\n*END STEP\n";
     let model = parse_inp_str(deck, "cube.inp").expect("cube deck");
     let case = LoadCase::new("self-weight").with_gravity([0.0, 0.0, -G]);
-    let err = analyse_prestressed(&model, &case, &opts(2)).expect_err("must be refused").to_string();
-    assert_eq!(
-        err,
-        "cube.inp:11:1: element 1: the static state strains this C3D8 solid, and the stress stiffness of \
-         solids is not implemented yet: prestressed modes of models whose solids carry load are refused"
-    );
+    let (_, state) = analyse_prestressed(&model, &case, &opts(2)).expect("a loaded solid now runs");
+    let rz: f64 = state.reactions.iter().filter(|r| r.dof == Dof::Uz).map(|r| r.value).sum();
+    assert!((rz - RHO * G).abs() <= 1e-9 * RHO * G, "ΣRz {rz} against ρgV {}", RHO * G);
+    assert!(matches!(&state.element_stress[0], ElementStress::Solid(points) if points.len() == 8));
     // a moment on a node only the solid reaches: it has no rotations, the load would be lost
     let case = LoadCase::new("twist").with_nodal(6, Dof::Rx, 5.0);
     let err = deckspec::statics::solve_static(&model, &case, model.size()).expect_err("refused").to_string();

@@ -3,6 +3,7 @@
 
 mod common;
 
+mod calculix_prestress_decks;
 mod calculix_solid_decks;
 mod fatigue_flife;
 mod fatigue_rainflow;
