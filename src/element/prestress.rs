@@ -10,6 +10,7 @@ use super::transform::element_error;
 use super::{ElementMatrices, beam, element_matrices_in, shell, to_dynamic, transform, truss};
 use crate::model::{ElemIdx, Element, ElementType, MassFormulation, Model, ModelError, Property};
 
+mod shell8;
 mod solid;
 
 /// The stress resultants an element's stress stiffness is made of.
@@ -25,7 +26,9 @@ pub enum ElementStress {
     Axial3([f64; 3]),
     /// Membrane stress resultants (Nxx, Nyy, Nxy) (N/m, tension positive) of an S4/S4R at its
     /// 2 × 2 Gauss points ((−,−), (+,−), (+,+), (−,+) at ±1/√3) or of an S3 (one, constant),
-    /// in the element frame (e1, e2 of `shell::quad_frame` / `shell::tri_frame`).
+    /// in the element frame (e1, e2 of `shell::quad_frame` / `shell::tri_frame`); of an S8/S8R/S6
+    /// at the points of its in-plane stiffness rule (3 × 3, 2 × 2, 3), in each point's lamina
+    /// frame (`prestress::shell8`).
     Membrane(Vec<[f64; 3]>),
     /// Cauchy stress (σxx, σyy, σzz, τxy, τxz, τyz) (Pa, global axes) of a solid at the points
     /// of its stiffness rule (the mean stress, one value, for C3D8R; `prestress::solid`).
@@ -84,9 +87,9 @@ pub fn initial_stress(model: &Model, e: ElemIdx, size: f64) -> Result<ElementStr
 /// included): the axial force EA·ε of trusses and two-node beams (of the centroidal line),
 /// at the Gauss points of B32/B32R, the membrane resultants of S4/S4R/S3 at their points,
 /// the stress of solids at the points of their stiffness rule (`prestress::solid`).
-/// Point masses and springs have none. The quadratic shells (S8, S8R, S6) are not done yet:
-/// one the static state strains is an error naming it (its stress stiffness would otherwise
-/// be silently missing from the modes).
+/// the membrane resultants of S8/S8R/S6 at the points of their in-plane stiffness rule
+/// (`prestress::shell8`). Point masses and springs have none. A loaded offset shell is
+/// refused (not verified yet).
 pub fn static_stress(model: &Model, e: ElemIdx, u: &[f64], size: f64) -> Result<ElementStress, ModelError> {
     let el = model
         .elements
@@ -143,14 +146,7 @@ pub fn static_stress(model: &Model, e: ElemIdx, u: &[f64], size: f64) -> Result<
             let (el, xyz) = transform::element_nodes(model, e)?;
             let (thickness, offset, mat) = shell_section(model, el)?;
             if offset != 0.0 && strained {
-                return Err(element_error(
-                    el,
-                    format!(
-                        "the static state strains this {} shell with a *SHELL SECTION OFFSET of {offset}: the \
-                         stress stiffness of offset shells is not verified yet and is refused",
-                        el.kind.name()
-                    ),
-                ));
+                return Err(offset_refused(el, offset));
             }
             let p = |i: usize| [xyz[i].x, xyz[i].y, xyz[i].z];
             let result = if el.kind == ElementType::S3 {
@@ -161,20 +157,33 @@ pub fn static_stress(model: &Model, e: ElemIdx, u: &[f64], size: f64) -> Result<
             ElementStress::Membrane(result.map_err(|err| element_error(el, err.to_string()))?)
         }
         ElementType::S8R | ElementType::S8 | ElementType::S6 => {
-            if strained {
-                return Err(element_error(
-                    el,
-                    format!(
-                        "the static state strains this {} shell, and the stress stiffness of the quadratic \
-                         shells (S8, S8R, S6) is not implemented yet: prestressed modes of models whose \
-                         quadratic shells carry load are refused",
-                        el.kind.name()
-                    ),
-                ));
+            if !strained {
+                return Ok(ElementStress::None);
             }
-            ElementStress::None
+            let (el, xyz) = transform::element_nodes(model, e)?;
+            let (thickness, offset, mat) = shell_section(model, el)?;
+            if offset != 0.0 {
+                return Err(offset_refused(el, offset));
+            }
+            let xyz: Vec<[f64; 3]> = xyz.iter().map(|p| [p.x, p.y, p.z]).collect();
+            ElementStress::Membrane(
+                shell8::membrane_resultants(el.kind, &xyz, thickness, &mat, u)
+                    .map_err(|err| element_error(el, err))?,
+            )
         }
     })
+}
+
+/// The refusal of a loaded offset shell (see [`static_stress`]).
+fn offset_refused(el: &Element, offset: f64) -> ModelError {
+    element_error(
+        el,
+        format!(
+            "the static state strains this {} shell with a *SHELL SECTION OFFSET of {offset}: the stress \
+             stiffness of offset shells is not verified yet and is refused",
+            el.kind.name()
+        ),
+    )
 }
 
 /// The refusal of a loaded Nastran bar or plate (see [`static_stress`]).
@@ -196,7 +205,8 @@ fn not_prestressable(el: &Element, card: &str) -> ModelError {
 /// Gauss points ([`beam3::Beam3::geometric`](super::beam3::Beam3::geometric)); S4/S4R/S3 shells the membrane form
 /// ∫ Σ N_αβ (∂u/∂x_α)·(∂u/∂x_β) dA over all three displacement components of the flat
 /// element (bilinear / linear interpolation; the rotations do not enter); solids
-/// δ_ij ∫ ∇N_aᵀ σ ∇N_b dV with their stiffness rule (`prestress::solid`). For beams only the
+/// δ_ij ∫ ∇N_aᵀ σ ∇N_b dV with their stiffness rule (`prestress::solid`); S8/S8R/S6 the
+/// membrane form on the curved mid-surface (`prestress::shell8`). For beams only the
 /// axial force enters: end moments and
 /// shear forces of the static state do not (the usual first-order stress stiffness of
 /// frames, exact for columns and cables, an approximation for beams bent by the preload).
@@ -236,6 +246,11 @@ pub fn stress_stiffness(
                 shell::quad4_stress_stiffness(&[p(0), p(1), p(2), p(3)], thickness, offset, &mat, res)
             };
             result.map_err(|err| element_error(el, err.to_string()))?
+        }
+        (ElementType::S8R | ElementType::S8 | ElementType::S6, ElementStress::Membrane(res)) => {
+            let (el, xyz) = transform::element_nodes(model, e)?;
+            let xyz: Vec<[f64; 3]> = xyz.iter().map(|p| [p.x, p.y, p.z]).collect();
+            shell8::geometric(el.kind, &xyz, res).map_err(|err| element_error(el, err))?
         }
         (kind, ElementStress::Solid(stresses)) if kind.is_solid() => {
             let (el, xyz, _) = solid_input(model, e)?;

@@ -415,7 +415,7 @@ fn the_triangle_shell_takes_the_same_membrane_stress_stiffness() {
 }
 
 #[test]
-fn a_loaded_offset_shell_and_a_loaded_quadratic_shell_are_refused() {
+fn loaded_offset_shells_are_refused() {
     let (mut model, case) = plate(4, 1e3, false);
     for p in &mut model.properties {
         if let Property::Shell { offset, .. } = p {
@@ -428,19 +428,146 @@ fn a_loaded_offset_shell_and_a_loaded_quadratic_shell_are_refused() {
         "plate.inp:28:1: element 1: the static state strains this S4 shell with a *SHELL SECTION OFFSET of \
          0.5: the stress stiffness of offset shells is not verified yet and is refused"
     );
-    // an S8R (made from the S4 deck's element: this branch's reader does not read S8R) the
-    // static state strains
-    let (mut model, case) = plate(4, 1e3, false);
-    let el = &mut model.elements[0];
-    el.kind = ElementType::S8R;
-    el.nodes = vec![0, 2, 12, 10, 1, 7, 11, 5];
+    // an S8R plate with an offset: refused the same way
+    let (mut model, case) = plate8(2, 1e3, "S8R");
+    for p in &mut model.properties {
+        if let Property::Shell { offset, .. } = p {
+            *offset = 0.5;
+        }
+    }
     let err = analyse_prestressed(&model, &case, &opts(2)).expect_err("must be refused").to_string();
     assert_eq!(
         err,
-        "plate.inp:28:1: element 1: the static state strains this S8R shell, and the stress stiffness of the \
-         quadratic shells (S8, S8R, S6) is not implemented yet: prestressed modes of models whose quadratic \
-         shells carry load are refused"
+        "plate8.inp:24:1: element 1: the static state strains this S8R shell with a *SHELL SECTION OFFSET of \
+         0.5: the stress stiffness of offset shells is not verified yet and is refused"
     );
+}
+
+/// The plate of [`plate`] on `n` × `n` 8-node shells (`kind` S8R or S8), the edge load as
+/// the consistent nodal forces of the quadratic edges (1/6, 4/6, 1/6 of each element's share).
+fn plate8(n: usize, nx: f64, kind: &str) -> (Model, LoadCase) {
+    let m = 2 * n;
+    let id = |i: usize, j: usize| j * (m + 1) + i + 1;
+    let mut s = String::from("*NODE\n");
+    for j in 0..=m {
+        for i in 0..=m {
+            if i % 2 == 1 && j % 2 == 1 {
+                continue;
+            }
+            writeln!(s, "{}, {}, {}, 0", id(i, j), i as f64 / m as f64, j as f64 / m as f64)
+                .expect("writing to a String");
+        }
+    }
+    writeln!(s, "*ELEMENT, TYPE={kind}, ELSET=P").expect("writing to a String");
+    for j in 0..n {
+        for i in 0..n {
+            let (x, y) = (2 * i, 2 * j);
+            writeln!(
+                s,
+                "{}, {}, {}, {}, {}, {}, {}, {}, {}",
+                j * n + i + 1,
+                id(x, y),
+                id(x + 2, y),
+                id(x + 2, y + 2),
+                id(x, y + 2),
+                id(x + 1, y),
+                id(x + 2, y + 1),
+                id(x + 1, y + 2),
+                id(x, y + 1)
+            )
+            .expect("writing to a String");
+        }
+    }
+    write!(s, "*MATERIAL, NAME=STEEL\n*ELASTIC\n{E}, 0.3\n*DENSITY\n{RHO}\n*SHELL SECTION, ELSET=P, MATERIAL=STEEL\n0.01\n*BOUNDARY\n")
+        .expect("writing to a String");
+    for j in 0..=m {
+        for i in 0..=m {
+            if i % 2 == 1 && j % 2 == 1 {
+                continue;
+            }
+            if i == 0 || j == 0 || i == m || j == m {
+                writeln!(s, "{}, 3, 3", id(i, j)).expect("writing to a String");
+            }
+            // the hard simple support of a Reissner–Mindlin plate: the rotation about the
+            // edge's normal in the plane held too (the soft one has a boundary layer that
+            // lowers f² by O(h/a), 1e-2 here: measured −1.1e-2 unloaded on 8 × 8, −9.6e-3 on
+            // 12 × 12)
+            if i == 0 || i == m {
+                writeln!(s, "{}, 4, 4", id(i, j)).expect("writing to a String");
+            }
+            if j == 0 || j == m {
+                writeln!(s, "{}, 5, 5", id(i, j)).expect("writing to a String");
+            }
+            if i == 0 {
+                writeln!(s, "{}, 1, 1", id(i, j)).expect("writing to a String");
+            }
+        }
+    }
+    s.push_str("1, 2, 2\n*STEP\n*FREQUENCY\n2\n*END STEP\n");
+    let model = parse_inp_str(&s, "plate8.inp").expect("plate deck");
+    let index = |id: usize| model.nodes.iter().position(|p| p.id.0 == id as u64).expect("node");
+    let mut case = LoadCase::new("edge compression");
+    for j in 0..=m {
+        // a corner node of the edge takes 1/6 of each element edge it ends, a midside 4/6
+        let share = if j % 2 == 1 {
+            4.0 / 6.0
+        } else if j == 0 || j == m {
+            1.0 / 6.0
+        } else {
+            2.0 / 6.0
+        };
+        case = case.with_nodal(index(id(m, j)), Dof::Ux, -nx * share / n as f64);
+    }
+    (model, case)
+}
+
+#[test]
+fn a_simply_supported_s8r_plate_under_in_plane_compression_softens_as_the_closed_form() {
+    // The plate of the S4 test above on 12 × 12 S8R with the hard simple support (see
+    // `plate8`): the Kirchhoff closed form f² = f0²(1 − Nx/N_cr), N_cr = 4π²D/a², and the
+    // membrane state uniform (the consistent edge load and the serendipity membrane pass the
+    // patch test: Nxx = −Nx, Nyy = Nxy = 0 at every point). S8R is a Reissner–Mindlin plate:
+    // to first order in k²h² (k² = 2π²/a², the (1,1) mode) the shear flexibility lowers N_cr
+    // by δ = k²h²/(6κ(1 − ν)) = 5.6e-4 (κ = 5/6) and ω² by k²h²(1/12 + 1/(6κ(1 − ν))) =
+    // 7.3e-4, so f²/f0² of the mesh is (1 − r/(1 − δ)) for r = Nx/N_cr: off 1 − r by
+    // −rδ/(1 − r). Measured (12 × 12): f² against Kirchhoff −7.1e-4 / −9.0e-4 / −1.26e-3 at
+    // r = 0 / 0.25 / 0.5 (asserted < 1.5e-3), f²/f0² against 1 − r −1.83e-4 / −5.49e-4,
+    // against the Mindlin prediction +5e-6 / +1.5e-5 (asserted to 5e-5: the mesh error; on
+    // 8 × 8 +3.8e-5 / +1.15e-4). A missing K_σ is off by 100 % at r = 0.5.
+    let n = 12;
+    let (h, nu) = (0.01, 0.3);
+    let d = E * h * h * h / (12.0 * (1.0 - nu * nu));
+    let f0 = PI * PI * 2.0 * (d / (RHO * h)).sqrt() / (2.0 * PI);
+    let ncr = 4.0 * PI * PI * d;
+    let delta = 2.0 * PI * PI * h * h / (6.0 * (5.0 / 6.0) * (1.0 - nu));
+    let mut f0_mesh = f64::NAN;
+    for ratio in [0.0, 0.25, 0.5] {
+        let (model, case) = plate8(n, ratio * ncr, "S8R");
+        let (modal, state) = analyse_prestressed(&model, &case, &opts(4)).expect("prestressed modes");
+        let f = modal.frequency_hz(0);
+        if ratio == 0.0 {
+            f0_mesh = f;
+        }
+        let dev = (f * f - f0 * f0 * (1.0 - ratio)) / (f0 * f0 * (1.0 - ratio));
+        let ratio_dev = (f * f / (f0_mesh * f0_mesh) - (1.0 - ratio)) / (1.0 - ratio);
+        let mindlin = -ratio * delta / (1.0 - ratio);
+        eprintln!(
+            "S8R {n} × {n}, Nx = {ratio} N_cr: f1 = {f:.5} Hz, f² against the closed form {dev:.3e}, \
+             f²/f0² of the mesh against 1 − Nx/N_cr {ratio_dev:.3e} (Mindlin {mindlin:.3e})"
+        );
+        assert!(dev.abs() < 1.5e-3, "Nx = {ratio} N_cr: f1 = {f} Hz, f² off by {dev:e}");
+        assert!((ratio_dev - mindlin).abs() < 5e-5, "Nx = {ratio} N_cr: f²/f0² off by {ratio_dev:e}");
+        for s in state.element_stress.iter().filter(|_| ratio > 0.0) {
+            let ElementStress::Membrane(res) = s else {
+                panic!("an S8R gives membrane resultants, not {s:?}")
+            };
+            assert_eq!(res.len(), 4, "2 × 2 points");
+            for r in res {
+                assert!((r[0] + ratio * ncr).abs() <= 1e-9 * ncr, "Nxx = {}", r[0]);
+                assert!(r[1].abs() <= 1e-9 * ncr && r[2].abs() <= 1e-9 * ncr, "{r:?}");
+            }
+        }
+    }
 }
 
 #[test]
