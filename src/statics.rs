@@ -8,7 +8,8 @@
 //! TYPE=STRESS` does not enter it), factorised by faer's sparse Cholesky on the same
 //! compressed pattern and ordering as the modal factor ([`crate::eigen::solve_linear`]).
 //! Loads: nodal forces and moments, gravity (the consistent f = M r_g of the element mass
-//! matrices, point masses included) and prescribed displacements of supported DOFs
+//! matrices, point masses included), pressures on shells and solid faces (their consistent
+//! nodal forces, `statics::pressure`) and prescribed displacements of supported DOFs
 //! (f_free −= K_free,held u_held). A DOF that has no elastic stiffness but is free in the
 //! prestressed system (the lateral translation of a node held only by cables, which only
 //! their tension holds) is kept at zero in the static solve; a load on it is an error. A
@@ -35,7 +36,9 @@ use rayon::prelude::*;
 use crate::assembly::{SystemMatrices, Topology, dof_name, sym_upper_diagonal};
 use crate::eigen::{self, EigenError, Symbolic};
 use crate::element::{self, ElementMatrices, ElementStress};
-use crate::model::{Dof, LoadCase, LoadFace, LoadKey, Model, ModelError, NodeIdx};
+use crate::model::{Dof, LoadCase, LoadKey, Model, ModelError, NodalLoad, NodeIdx};
+
+mod pressure;
 
 /// What can stop a static solve or the prestressed system.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -138,21 +141,16 @@ fn solve_static_with(
     initial: &[ElementMatrices],
 ) -> Result<StaticState, StaticsError> {
     let nn = model.nodes.len();
-    if let Some(p) = case.pressure.first() {
-        let what = match p.face {
-            LoadFace::Shell => "on shells",
-            LoadFace::Solid(_) => "on solid faces",
-        };
-        return Err(ModelError::new(
-            p.loc.as_ref(),
-            None,
-            format!(
-                "load case `{}`: pressure loads {what} are not implemented yet in the static solve \
-                 (the stress stiffness of shells is not either)",
-                case.name
-            ),
-        )
-        .into());
+    // pressures as their consistent nodal forces, with the nodal loads
+    let mut nodal = case.nodal.clone();
+    for p in &case.pressure {
+        for (node, force) in pressure::nodal_forces(model, p)? {
+            for (k, dof) in [Dof::Ux, Dof::Uy, Dof::Uz].into_iter().enumerate() {
+                if force[k] != 0.0 {
+                    nodal.push(NodalLoad { node, dof, value: force[k], loc: p.loc.clone() });
+                }
+            }
+        }
     }
     // Elastic element stiffness: the initial-stress part taken out again (K_σ is linear).
     let mut elastic = Vec::with_capacity(initial.len());
@@ -214,7 +212,7 @@ fn solve_static_with(
 
     // the load vector on the free DOFs
     let mut f = vec![0.0; n];
-    for l in &case.nodal {
+    for l in &nodal {
         if !l.value.is_finite() {
             return Err(ModelError::new(
                 l.loc.as_ref(),
@@ -371,7 +369,7 @@ fn solve_static_with(
             force[node][d.index()] += fc[a];
         }
     }
-    for l in &case.nodal {
+    for l in &nodal {
         match deps.terms(l.node, l.dof) {
             None => force[l.node][l.dof.index()] -= l.value,
             Some(terms) => {

@@ -42,11 +42,12 @@ pub struct GravityLoad {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum LoadFace {
     /// A shell's reference surface (the nodes' surface; `*DLOAD, P` on S3/S4/S4R/S6/S8/S8R).
-    /// A positive pressure acts against the shell's normal, as in CalculiX and Abaqus (the
-    /// normal from the node order, counter-clockwise: n = (x3 − x1) × (x4 − x2) for a quad).
+    /// A positive pressure pushes along the shell's normal, the right-hand normal of the node
+    /// order (n = (x3 − x1) × (x4 − x2) for a flat quad), as CalculiX 2.20 applies it
+    /// (measured, `statics::pressure`).
     Shell,
-    /// Face `n` (1-based, `P1`…`P6` in CalculiX) of a solid element; a positive pressure
-    /// pushes into the element. Solid elements are a later round: refused today.
+    /// Face `n` (1-based, `P1`…`P6` in CalculiX; `solid::faces`) of a solid element; a
+    /// positive pressure pushes into the element.
     Solid(u8),
 }
 

@@ -39,6 +39,7 @@ mod nastran_solids;
 mod outputs;
 mod overlap_units;
 mod prestress;
+mod prestress_pressure;
 mod prestress_solid;
 mod response_psd;
 mod response_timedomain;

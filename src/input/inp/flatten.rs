@@ -408,6 +408,9 @@ impl Names<'_> {
                     self.target(t, Kind::Element, "*DLOAD")?;
                 }
             }
+            for p in &mut pre.pressure {
+                self.target(&mut p.target, Kind::Element, "*DLOAD")?;
+            }
             for b in &mut pre.prescribed {
                 self.target(&mut b.target, Kind::Node, "*BOUNDARY")?;
             }

@@ -299,6 +299,16 @@ pub(crate) struct RawGravity {
     pub loc: SourceLoc,
 }
 
+/// A `*DLOAD` pressure data line (`P` on shells, `P1` … `P6` on solid faces): the element or
+/// element set, the face (`None` for `P`), the pressure (Pa) and where its type field is.
+pub(crate) struct RawPressure {
+    pub target: Target,
+    pub face: Option<u8>,
+    pub label: String,
+    pub value: f64,
+    pub loc: SourceLoc,
+}
+
 /// The loads of the linear static step a `*STEP, PERTURBATION` frequency step takes as its
 /// preload.
 pub(crate) struct RawPreload {
@@ -307,5 +317,6 @@ pub(crate) struct RawPreload {
     pub name: Option<String>,
     pub cloads: Vec<RawCload>,
     pub gravity: Vec<RawGravity>,
+    pub pressure: Vec<RawPressure>,
     pub prescribed: Vec<RawPrescribed>,
 }

@@ -16,8 +16,8 @@ use super::super::keywords::LOADS;
 use super::super::lexer::{DataLine, Keyword, normalise, squash};
 use super::super::values::{at_most, err_at, id, real};
 use super::{
-    Block, FrequencyBand, RawCload, RawGravity, RawPreload, RawPrescribed, Reader, Target, check_params, dof,
-    target,
+    Block, FrequencyBand, RawCload, RawGravity, RawPreload, RawPrescribed, RawPressure, Reader, Target,
+    check_params, dof, target,
 };
 use crate::model::{Diagnostic, Dof, ModelError, SourceLoc};
 
@@ -323,7 +323,8 @@ impl Reader {
 }
 
 /// Reads the kept loads of the preload step: `*CLOAD` (node or node set, DOF, value) and
-/// `*DLOAD` GRAV (element set, element or blank for the whole model, magnitude, direction);
+/// `*DLOAD` GRAV (element set, element or blank for the whole model, magnitude, direction),
+/// `*DLOAD` P and P1 … P6 (element or element set, pressure);
 /// anything else that would load the structure is refused.
 fn preload(held: StepLoads) -> Result<RawPreload, ModelError> {
     if let Some((load, at)) = &held.unread {
@@ -339,6 +340,7 @@ fn preload(held: StepLoads) -> Result<RawPreload, ModelError> {
         name: held.name,
         cloads: Vec::new(),
         gravity: Vec::new(),
+        pressure: Vec::new(),
         prescribed: held.prescribed,
     };
     for (kw, lines) in &held.blocks {
@@ -371,13 +373,40 @@ fn preload(held: StepLoads) -> Result<RawPreload, ModelError> {
             let Some(ty) = f.get(1).filter(|x| !x.text.is_empty()) else {
                 return Err(ModelError::new(Some(&line.loc), Some(entity), "missing load type (GRAV)"));
             };
-            if normalise(&ty.text) != "GRAV" {
+            let label = normalise(&ty.text);
+            // P (a shell's pressure) and P1 … P6 (a solid's face), as CalculiX and Abaqus
+            let face = match label.as_str() {
+                "P" => Some(None),
+                _ => label
+                    .strip_prefix('P')
+                    .and_then(|n| n.parse::<u8>().ok())
+                    .filter(|n| (1..=6).contains(n) && label.len() == 2)
+                    .map(Some),
+            };
+            if let Some(face) = face {
+                at_most(line, 3, &entity, "the element or element set, the load type and the pressure")?;
+                if f[0].text.is_empty() {
+                    return Err(err_at(
+                        &f[0],
+                        &entity,
+                        "a pressure needs the element or element set it acts on",
+                    ));
+                }
+                let t = target(&f[0], &entity, "element or element set")?;
+                let Some(v) = f.get(2).filter(|x| !x.text.is_empty()) else {
+                    return Err(ModelError::new(Some(&line.loc), Some(entity), "missing pressure value"));
+                };
+                let value = real(v, &entity, "pressure")?;
+                out.pressure.push(RawPressure { target: t, face, label, value, loc: ty.loc.clone() });
+                continue;
+            }
+            if label != "GRAV" {
                 return Err(err_at(
                     ty,
                     &entity,
                     format!(
-                        "load type {} is not implemented in the static solve of a preload (read: GRAV); \
-                         ignoring it would change the prestressed modes",
+                        "load type {} is not implemented in the static solve of a preload (read: GRAV, P on \
+                         shells, P1 … P6 on solid faces); ignoring it would change the prestressed modes",
                         ty.text
                     ),
                 ));

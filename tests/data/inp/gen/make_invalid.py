@@ -244,8 +244,7 @@ FREQ = ["*STEP", "*FREQUENCY", "5", "*END STEP"]
 # Issue #19: the preload of a PERTURBATION frequency step is read; what it cannot take is refused.
 PERT = ["*STEP, PERTURBATION", "*FREQUENCY", "5", "*END STEP"]
 case("perturbation_dload_pressure", BASE + ["*STEP", "*STATIC", "*DLOAD", "BEAM, P, 1000.", "*END STEP"] + PERT,
-     "F:20:7: *DLOAD: load type P is not implemented in the static solve of a preload (read: GRAV); ignoring it "
-     "would change the prestressed modes")
+     "F:20:7: *DLOAD: load type P is the pressure on a shell (S3, S4, S4R, S6, S8, S8R), and element 1 is a B33")
 case("perturbation_two_loaded_steps", BASE + ["*STEP", "*STATIC", "*CLOAD", "3, 1, -5000.", "*END STEP",
                                               "*STEP", "*STATIC", "*CLOAD", "3, 2, -10.", "*END STEP"] + PERT,
      "F:27:8: *STEP: PERTURBATION: the steps at F:17:1 and F:22:1 both carry loads; deckspec takes the preload of "
