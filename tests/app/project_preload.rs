@@ -324,18 +324,22 @@ fn a_preload_does_not_apply_to_imported_modes() {
 }
 
 #[test]
-fn a_no_compression_cable_without_initial_tension_is_refused_by_the_reader_first() {
-    // Known limit: the reader refuses an untensioned *NO COMPRESSION cable before the project's
-    // preload is known (a plain T3D2 material, as in the tests above, is tensioned by it).
+fn a_no_compression_cable_takes_its_tension_from_the_project_preload_or_is_refused_with_its_force() {
+    // The reader no longer refuses an untensioned *NO COMPRESSION cable: the project's preload
+    // tensions it (the pendulum), and one that the preload compresses is refused after the
+    // static state, naming the element and its force.
     let (_tmp, dir) = hang_project("preload = { gravity = [0, 0, -9.80665] }");
     let deck = HANG.replace("*DENSITY\n1e-3\n", "*DENSITY\n1e-3\n*NO COMPRESSION\n");
     std::fs::write(dir.join("hang.inp"), &deck).unwrap();
+    let r = Pipeline::new().run(&load(&dir).unwrap(), None).unwrap();
+    assert_pendulum(&frequencies(&r));
+    edit(&dir, "preload = { gravity = [0, 0, -9.80665] }", "preload = { gravity = [0, 0, 9.80665] }");
     let e = Pipeline::new().run(&load(&dir).unwrap(), None).unwrap_err().to_string();
     assert_eq!(
         e,
         format!(
-            "{}:9:1: element 1: cable (material ROPE has *NO COMPRESSION) needs a pretension: give *INITIAL \
-             CONDITIONS, TYPE=STRESS with S11 > 0",
+            "{}:9:1: element 1: cable (*NO COMPRESSION) in compression in load case `[model] preload`: T = -9.806650e3 N \
+             (initial 0.000000e0 N, static -9.806650e3 N); a cable needs T > 0",
             dir.join("hang.inp").display()
         )
     );

@@ -685,3 +685,34 @@ fn a_perturbation_step_after_a_static_step_reads_cload_grav_and_prescribed_value
     // compressed: softer than the unloaded 16.7 Hz
     assert!(f[0] < 16.7, "f1 {}", f[0]);
 }
+
+#[test]
+fn an_untensioned_cable_is_read_and_refused_where_its_tension_is_known() {
+    // The reader no longer refuses a *NO COMPRESSION cable without *INITIAL CONDITIONS (a
+    // preload may tension it, the deck's or a project's `[model] preload`): without one the
+    // modal analysis refuses it, with one the static state must tension it.
+    let deck = "*NODE\n1, 0, 0, 0\n2, 0, 0, -10\n*ELEMENT, TYPE=T3D2, ELSET=ROPE\n1, 1, 2\n\
+                *ELEMENT, TYPE=MASS, ELSET=HOOK\n2, 2\n\
+                *MATERIAL, NAME=ROPE\n*ELASTIC\n2e11, 0.3\n*DENSITY\n1e-3\n*NO COMPRESSION\n\
+                *SOLID SECTION, ELSET=ROPE, MATERIAL=ROPE\n1e-4\n*MASS, ELSET=HOOK\n1000\n\
+                *BOUNDARY\n1, 1, 3\n*STEP\n*FREQUENCY\n3\n*END STEP\n";
+    let model = parse_inp_str(deck, "cable.inp").expect("an untensioned cable is read");
+    let err = deckspec::modes::analyse(&model, &opts(3)).expect_err("no preload: refused").to_string();
+    assert_eq!(
+        err,
+        "cable.inp:5:1: element 1: cable without pretension (T = 0 N); a cable needs T > 0 in a modal step"
+    );
+    // hanging under gravity: tensioned, a pendulum √(g/L)/2π
+    let case = LoadCase::new("preload").with_gravity([0.0, 0.0, -G]);
+    let (modal, _) = analyse_prestressed(&model, &case, &opts(3)).expect("tensioned by gravity");
+    let pendulum = (G / 10.0).sqrt() / (2.0 * PI);
+    assert!((modal.frequency_hz(0) / pendulum - 1.0).abs() < 1e-6, "f1 {}", modal.frequency_hz(0));
+    // gravity upwards: the cable ends in compression, refused with its force
+    let case = LoadCase::new("preload").with_gravity([0.0, 0.0, G]);
+    let err = analyse_prestressed(&model, &case, &opts(3)).expect_err("compressed").to_string();
+    assert_eq!(
+        err,
+        "cable.inp:5:1: element 1: cable (*NO COMPRESSION) in compression in load case `preload`: T = -9.806650e3 \
+         N (initial 0.000000e0 N, static -9.806650e3 N); a cable needs T > 0"
+    );
+}

@@ -182,10 +182,15 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
                     ),
                 ));
             }
-            // The static state of the preload tensions it (checked in the static solve).
-            None if model.preload.is_some() => {}
+            // The static state of a preload may tension it: the deck's own (PERTURBATION) or
+            // one the caller adds (a project's `[model] preload`). Its tension is known only
+            // after the static solve, which refuses a cable that ends slack or compressed
+            // (naming it and its force, `statics::prestress`); without any preload the modal
+            // analysis refuses it (`cable without pretension`, the element matrices).
+            None if deck.ignored_preload.is_none() => {}
             None => {
-                // A step with loads before a frequency step without PERTURBATION is no preload.
+                // A step with loads before a frequency step without PERTURBATION is no preload:
+                // the deck means one and does not say it, refused here.
                 let why = deck.ignored_preload.as_ref().map_or_else(String::new, |at| {
                     format!(
                         " (the loads of the step at {at} do not tension it: they are no preload of a \

@@ -185,8 +185,8 @@ case("include_missing", ["*INCLUDE, INPUT=nothere.inp"],
 case("include_cycle", ["** includes a file that includes this one", "*INCLUDE, INPUT=include/cycle_b.inp"],
      "tests/data/inp/invalid/include/cycle_b.inp:2:17: *INCLUDE: include cycle: tests/data/inp/invalid/include_cycle.inp -> "
      "tests/data/inp/invalid/include/cycle_b.inp -> tests/data/inp/invalid/include/../include_cycle.inp")
-case("cable_without_pretension", STRING,
-     "F:5:1: element 1: cable (material ROPE has *NO COMPRESSION) needs a pretension: give *INITIAL CONDITIONS, TYPE=STRESS with S11 > 0")
+# An untensioned cable is no read error since issue #19: a preload (the deck's own or a project's
+# `[model] preload`) may tension it; the analysis refuses it (tests/compute/prestress.rs).
 case("cable_compressed", STRING + ["*INITIAL CONDITIONS, TYPE=STRESS", "ROPE, -1e6"],
      "F:5:1: element 1: cable (material ROPE has *NO COMPRESSION) has initial stress S11 = -1000000 <= 0; a cable must be in tension")
 case("stress_on_shell", SHELL + ["*SHELL SECTION, ELSET=PLATE, MATERIAL=STEEL", "0.01", "*INITIAL CONDITIONS, TYPE=STRESS", "1, 1e6"],
