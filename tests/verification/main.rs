@@ -3,6 +3,7 @@
 
 mod common;
 
+mod calculix_prestress_decks;
 mod calculix_solid_decks;
 mod calculix_tie_decks;
 mod fatigue_flife;

@@ -185,8 +185,8 @@ case("include_missing", ["*INCLUDE, INPUT=nothere.inp"],
 case("include_cycle", ["** includes a file that includes this one", "*INCLUDE, INPUT=include/cycle_b.inp"],
      "tests/data/inp/invalid/include/cycle_b.inp:2:17: *INCLUDE: include cycle: tests/data/inp/invalid/include_cycle.inp -> "
      "tests/data/inp/invalid/include/cycle_b.inp -> tests/data/inp/invalid/include/../include_cycle.inp")
-case("cable_without_pretension", STRING,
-     "F:5:1: element 1: cable (material ROPE has *NO COMPRESSION) needs a pretension: give *INITIAL CONDITIONS, TYPE=STRESS with S11 > 0")
+# An untensioned cable is no read error since issue #19: a preload (the deck's own or a project's
+# `[model] preload`) may tension it; the analysis refuses it (tests/compute/prestress.rs).
 case("cable_compressed", STRING + ["*INITIAL CONDITIONS, TYPE=STRESS", "ROPE, -1e6"],
      "F:5:1: element 1: cable (material ROPE has *NO COMPRESSION) has initial stress S11 = -1000000 <= 0; a cable must be in tension")
 case("stress_on_shell", SHELL + ["*SHELL SECTION, ELSET=PLATE, MATERIAL=STEEL", "0.01", "*INITIAL CONDITIONS, TYPE=STRESS", "1, 1e6"],
@@ -244,8 +244,7 @@ FREQ = ["*STEP", "*FREQUENCY", "5", "*END STEP"]
 # Issue #19: the preload of a PERTURBATION frequency step is read; what it cannot take is refused.
 PERT = ["*STEP, PERTURBATION", "*FREQUENCY", "5", "*END STEP"]
 case("perturbation_dload_pressure", BASE + ["*STEP", "*STATIC", "*DLOAD", "BEAM, P, 1000.", "*END STEP"] + PERT,
-     "F:20:7: *DLOAD: load type P is not implemented in the static solve of a preload (read: GRAV); ignoring it "
-     "would change the prestressed modes")
+     "F:20:7: *DLOAD: load type P is the pressure on a shell (S3, S4, S4R, S6, S8, S8R), and element 1 is a B33")
 case("perturbation_two_loaded_steps", BASE + ["*STEP", "*STATIC", "*CLOAD", "3, 1, -5000.", "*END STEP",
                                               "*STEP", "*STATIC", "*CLOAD", "3, 2, -10.", "*END STEP"] + PERT,
      "F:27:8: *STEP: PERTURBATION: the steps at F:17:1 and F:22:1 both carry loads; deckspec takes the preload of "
