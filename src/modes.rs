@@ -404,7 +404,47 @@ pub fn analyse_prestressed_with_progress(
     let (state, elems) = crate::statics::prestress(model, case, model.size())?;
     let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
     let held = crate::statics::held_by_tension(model, &state);
-    Ok((modes_of(&held, &elems, opts, timing, say)?, state))
+    let mut analysis = modes_of(&held, &elems, opts, timing, say)?;
+    if let Some(w) = large_static_displacement(model, &state) {
+        analysis.warnings.push(w);
+    }
+    Ok((analysis, state))
+}
+
+/// A static state whose largest displacement exceeds this fraction of the model's size is
+/// outside the small-displacement theory of the prestressed modes.
+pub const LARGE_STATIC_DISPLACEMENT: f64 = 0.01;
+
+/// The warning of a static state that moves a node by more than
+/// [`LARGE_STATIC_DISPLACEMENT`] of the model's size: K + K_σ is taken about the undeformed
+/// shape (linear theory), which such a state is not close to. Measured on CalculiX's beamf3
+/// (a tip load deflecting a solid cantilever by 18 % of its span): ccx, whose perturbation
+/// stiffness also carries terms of the static displacements, differs by up to 5 %, a gap that
+/// falls as the square of the load.
+fn large_static_displacement(model: &Model, state: &crate::statics::StaticState) -> Option<Diagnostic> {
+    let size = model.size();
+    let (node, u) = state
+        .displacements
+        .iter()
+        .enumerate()
+        .map(|(i, d)| (i, (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()))
+        .fold((None, 0.0), |best, (i, u)| if u > best.1 { (Some(i), u) } else { best });
+    let node = node?;
+    (size > 0.0 && u > LARGE_STATIC_DISPLACEMENT * size).then(|| {
+        Diagnostic::warning(
+            None,
+            Some(model.nodes[node].id.to_string()),
+            format!(
+                "the static state of load case `{}` moves this node by {u:.4e} m, {:.1} % of the \
+                 model's size ({size:.4e} m): the prestressed modes use K + K_σ about the undeformed \
+                 shape (small displacements), which holds only for displacements small against the \
+                 model; a geometrically nonlinear static step (NLGEOM, not read) or a code that adds \
+                 the static displacements' stiffness (CalculiX) gives other frequencies here",
+                state.case,
+                100.0 * u / size
+            ),
+        )
+    })
 }
 
 /// The default base reference point: the centroid of the supported nodes (every node with a

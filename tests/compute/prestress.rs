@@ -205,14 +205,9 @@ fn a_cable_the_loads_compress_is_refused_with_its_force() {
     );
 }
 
-#[test]
-fn a_string_tensioned_by_moving_its_end_has_the_string_modes() {
-    // A truss string of 40 elements along x, L = 10 m, EA = 2e7 N, both ends held; the end
-    // is moved by δ = 5 mm: T = EA δ/L = 1e4 N, f_n = n/(2L) √(T/μ), μ = ρA. The consistent
-    // mass of linear elements raises ω_n² by (n π h/L)²/12 relative: 5e-4 for n = 1 and 2e-3
-    // for n = 2 on ω², half of that on f; asserted to 0.1 % for n = 1 and 0.2 % for n = 2.
-    let n = 40;
-    let l = 10.0;
+/// A truss string of `n` T3D2 along x, length `l` (m), A = 1e-4 m², E = 2e11 Pa, both ends
+/// held in x y z.
+fn string_model(n: usize, l: f64) -> Model {
     let mut s = String::from("*NODE\n");
     for i in 0..=n {
         writeln!(s, "{}, {}, 0, 0", i + 1, l * i as f64 / n as f64).expect("writing to a String");
@@ -228,7 +223,42 @@ fn a_string_tensioned_by_moving_its_end_has_the_string_modes() {
         n + 1
     )
     .expect("writing to a String");
-    let model = parse_inp_str(&s, "string.inp").expect("string deck");
+    parse_inp_str(&s, "string.inp").expect("string deck")
+}
+
+#[test]
+fn a_static_state_that_moves_a_node_by_more_than_a_hundredth_of_the_model_is_a_warning() {
+    // The string of the test above, its end moved by 5 mm (0.05 % of its 10 m): no warning.
+    // Moved by 0.2 m (2 %): the linear theory of the prestressed modes is stretched, and the
+    // warning names the node and the two lengths (exact text).
+    let model = string_model(40, 10.0);
+    let about = |w: &&deckspec::model::Diagnostic| w.message.contains("static state");
+    let case = LoadCase::new("stretch").with_prescribed(40, Dof::Ux, 0.005);
+    let (modal, _) = analyse_prestressed(&model, &case, &opts(4)).expect("prestressed modes");
+    assert!(!modal.warnings.iter().any(|w| about(&w)), "{:?}", modal.warnings);
+    let case = LoadCase::new("stretch").with_prescribed(40, Dof::Ux, 0.2);
+    let (modal, _) = analyse_prestressed(&model, &case, &opts(4)).expect("prestressed modes");
+    let w: Vec<String> = modal.warnings.iter().filter(about).map(ToString::to_string).collect();
+    assert_eq!(
+        w,
+        [
+            "warning: node 41: the static state of load case `stretch` moves this node by 2.0000e-1 m, 2.0 % of \
+          the model's size (1.0000e1 m): the prestressed modes use K + K_σ about the undeformed shape (small \
+          displacements), which holds only for displacements small against the model; a geometrically \
+          nonlinear static step (NLGEOM, not read) or a code that adds the static displacements' stiffness \
+          (CalculiX) gives other frequencies here"
+        ]
+    );
+}
+
+#[test]
+fn a_string_tensioned_by_moving_its_end_has_the_string_modes() {
+    // A truss string of 40 elements along x, L = 10 m, EA = 2e7 N, both ends held; the end
+    // is moved by δ = 5 mm: T = EA δ/L = 1e4 N, f_n = n/(2L) √(T/μ), μ = ρA. The consistent
+    // mass of linear elements raises ω_n² by (n π h/L)²/12 relative: 5e-4 for n = 1 and 2e-3
+    // for n = 2 on ω², half of that on f; asserted to 0.1 % for n = 1 and 0.2 % for n = 2.
+    let (n, l) = (40, 10.0);
+    let model = string_model(n, l);
     let case = LoadCase::new("stretch").with_prescribed(n, Dof::Ux, 0.005);
     let (modal, state) = analyse_prestressed(&model, &case, &opts(4)).expect("prestressed modes");
     let t = 2e7 * 0.005 / l;

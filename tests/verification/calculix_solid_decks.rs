@@ -45,8 +45,11 @@
 //!   `*TRANSFORM` (multistage, multistage_radial, ringfcontact1–5, segmentbeam2);
 //! - prestress: an NLGEOM static step before the frequency step (beamdynamic2, beampisof,
 //!   rotor, and beamptied7, whose tie is read: `calculix_tie_decks.rs` compares it with that
-//!   step taken out), a PERTURBATION frequency step after loads on solids (beamf2, beamf3: read as a
-//!   preload since #19, then refused, the stress stiffness of solids is not implemented);
+//!   step taken out), a PERTURBATION frequency step after loads on solids (beamf2, beamf3): compared in
+//!   `calculix_prestress_decks.rs`; deckspec's first-order K + K_σ differs from ccx's
+//!   perturbation stiffness by terms of the static strain and deflection, so beamf3 runs and
+//!   differs by up to 5 %, and beamf2's load is 1e-5 beyond deckspec's buckling load and is
+//!   refused;
 //! - material: orthotropic `*ELASTIC` (acou3, sens_freq_orien), temperature tables (beamft);
 //! - prestress of solids: beam_sens_freq_coord2 and 3 (C3D8 with 10 node fields, read as
 //!   above) have a *STATIC step with a *CLOAD before a PERTURBATION frequency step;
