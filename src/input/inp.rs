@@ -82,7 +82,7 @@
 //!   `Mast-1.13`/`Mast-1.Base`/`INSTANCE=` references at assembly and model level.
 //! - Output requests are skipped silently; loads, damping, other procedures and properties
 //!   whose users are refused are skipped with a warning; keywords whose omission would change
-//!   the mechanics (`*TRANSFORM`, `*TIE`, couplings on element surfaces,
+//!   the mechanics (`*TRANSFORMF`, a cyclic `*TIE`, couplings on element surfaces,
 //!   `*MODEL CHANGE`, `*CHANGE …`, …) are errors, and so is any keyword deckspec does not know.
 
 mod deck;

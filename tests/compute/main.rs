@@ -29,6 +29,7 @@ mod inp_reader;
 mod inp_solid;
 mod inp_spellings;
 mod inp_tie;
+mod inp_transform;
 mod longterm_fatigue;
 mod model_faults;
 mod modes_trust;

@@ -5,6 +5,7 @@ mod common;
 
 mod calculix_solid_decks;
 mod calculix_tie_decks;
+mod calculix_transform_decks;
 mod fatigue_flife;
 mod fatigue_rainflow;
 mod import_calculix;

@@ -469,6 +469,11 @@ impl Reader {
                 self.block = Block::Coupling(RawCoupling { ref_node, surface, loc, kind, dofs: 0 });
             }
             "TIE" => self.tie(&kw)?,
+            "TRANSFORM" => {
+                check_params(&kw, &["NSET", "TYPE"], &[])?;
+                kw.required("NSET")?;
+                self.block = Block::Collect(kw, Vec::new());
+            }
             "EQUATION" => {
                 check_params(&kw, &[], &[])?;
                 self.block = Block::Equation(None);

@@ -56,6 +56,7 @@ const KEYWORDS: &[(&str, Class)] = &[
     ("KINEMATIC", Class::Read),
     ("DISTRIBUTING", Class::Read),
     ("TIE", Class::Read),
+    ("TRANSFORM", Class::Read),
     ("BOUNDARY", Class::Read),
     ("INITIAL CONDITIONS", Class::Read),
     ("STEP", Class::Read),
@@ -185,7 +186,6 @@ const KEYWORDS: &[(&str, Class)] = &[
     ("PHYSICAL CONSTANTS", Class::Skip(CONSTANTS)),
     ("VALUES AT INFINITY", Class::Skip(CONSTANTS)),
     // Refused: each changes K, M, the constraints or the base, and is not implemented.
-    ("TRANSFORM", Class::Refuse),
     ("TRANSFORMF", Class::Refuse),
     ("EQUATIONF", Class::Refuse),
     ("KINEMATIC COUPLING", Class::Refuse),

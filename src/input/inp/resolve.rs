@@ -10,6 +10,7 @@ mod preload;
 mod properties;
 mod surfaces;
 mod ties;
+mod transform;
 
 use std::collections::{HashMap, HashSet};
 
@@ -101,7 +102,9 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
         ));
     }
 
-    // Boundary conditions, merged per node.
+    // Boundary conditions, merged per node; those on nodes with local axes in those axes.
+    let frames = transform::frames(&deck, &mut model)?;
+    let mut local_supports = std::collections::BTreeMap::new();
     let mut support_of: HashMap<usize, usize> = HashMap::new();
     for b in &deck.boundaries {
         let nodes: Vec<usize> = match &b.target {
@@ -119,6 +122,14 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
                 .clone(),
         };
         for n in nodes {
+            if frames.contains_key(&n) {
+                let (dofs, _): &mut (Vec<_>, _) =
+                    local_supports.entry(n).or_insert_with(|| (Vec::new(), b.loc.clone()));
+                dofs.extend(&b.dofs);
+                dofs.sort();
+                dofs.dedup();
+                continue;
+            }
             let s = *support_of.entry(n).or_insert_with(|| {
                 model.supports.push(Support { node: n, dofs: Vec::new(), loc: b.loc.clone() });
                 model.supports.len() - 1
@@ -130,8 +141,14 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
         }
     }
 
+    transform::supports(&local_supports, &frames, &mut model);
+
     model.preload = match deck.preload.take() {
-        Some(p) => Some(preload::load_case(&p, &node_map, &elem_map, &model)?),
+        Some(p) => {
+            let mut case = preload::load_case(&p, &node_map, &elem_map, &model)?;
+            transform::preload(&mut case, &frames, &model)?;
+            Some(case)
+        }
         None => None,
     };
 
@@ -207,9 +224,13 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
     }
 
     links(&deck, &node_map, &mut model)?;
+    let first_equation = model.equations.len();
     equations(&deck, &node_map, &mut model)?;
+    transform::equations(&mut model, first_equation, &frames)?;
+    let first_derived = model.equations.len();
     couplings::couplings(&deck, &node_map, &elem_map, &mut model)?;
     ties::ties(&deck, &node_map, &elem_map, &mut model)?;
+    transform::refuse_other_readers(&model, first_derived, &frames)?;
     crate::assembly::dependencies(&model)?;
 
     model.modes_requested = deck.modes_requested.map(|(n, _)| n);

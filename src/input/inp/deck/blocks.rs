@@ -143,6 +143,9 @@ impl Reader {
                     self.deck.set_ops.push(SetOp::ElementBlock { set, range });
                 }
             }
+            Block::Collect(kw, lines) if kw.name == "TRANSFORM" => {
+                self.deck.transforms.push(super::RawTransform { kw, lines });
+            }
             Block::Collect(kw, lines) => self.collected(&kw, &lines)?,
             Block::Tie(tie) => {
                 if tie.surfaces.is_none() {

@@ -1,7 +1,7 @@
 //! The raw records of the first pass: what each keyword's data lines say, still referring
 //! to nodes, elements, sets and materials by id or name.
 
-use super::super::lexer::Field;
+use super::super::lexer::{DataLine, Field, Keyword};
 pub(crate) use crate::model::FrequencyBand;
 use crate::model::{Diagnostic, Dof, ElementType, LinkKind, SectionShape, SourceLoc};
 
@@ -214,6 +214,13 @@ pub(crate) struct RawTie {
     pub surfaces: Option<(Field, Field)>,
 }
 
+/// `*TRANSFORM, NSET=, TYPE=`: its keyword line and data lines, read in
+/// `resolve/transform.rs` (where the nodes' coordinates are known).
+pub(crate) struct RawTransform {
+    pub kw: Keyword,
+    pub lines: Vec<DataLine>,
+}
+
 /// How a `*COUPLING` ties its surface to the reference node.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum CouplingKind {
@@ -253,6 +260,7 @@ pub(crate) struct Deck {
     pub surfaces: Vec<RawSurface>,
     pub couplings: Vec<RawCoupling>,
     pub ties: Vec<RawTie>,
+    pub transforms: Vec<RawTransform>,
     pub modes_requested: Option<Located<usize>>,
     /// The band of the `*FREQUENCY` data line, when it gives bounds.
     pub frequency_band: Option<FrequencyBand>,

@@ -177,7 +177,7 @@ case("equation_dependent_supported", BASE + ["*EQUATION", "2", "1, 1, 1., 2, 1, 
      "F:18:1: *EQUATION: node 1 ux is the dependent DOF of this constraint and is also supported; a "
      "dependent DOF cannot be supported (Nastran: an m-set DOF in the s-set)")
 case("transform_not_supported", BASE + ["*TRANSFORM, NSET=A", "1, 0, 0, 0, 1, 0"],
-     "F:17:1: *TRANSFORM: not supported yet; ignoring it would change the results")
+     "F:17:18: *TRANSFORM: node set A is not defined")
 case("node_system_cylindrical", edit(BASE, {1: "*NODE, SYSTEM=C"}),
      "F:1:15: *NODE: SYSTEM=C is not supported (only rectangular, SYSTEM=R)")
 case("include_missing", ["*INCLUDE, INPUT=nothere.inp"],
