@@ -289,6 +289,31 @@ fn lamp_output_line(dir: &std::path::Path) -> usize {
     lines[..name].iter().rposition(|l| l.trim() == "[[output]]").expect("[[output]] header") + 1
 }
 
+/// A base node held in local axes (`*TRANSFORM`, a `*BOUNDARY` on a rotated direction) is held
+/// by an equation, not a support: the base force would miss its reaction, so it is refused.
+#[test]
+fn a_base_node_held_in_local_axes_is_refused() {
+    let (_tmp, dir) = tutorial_copy();
+    let inp = dir.join("mast.inp");
+    let text = std::fs::read_to_string(&inp).expect("mast.inp");
+    let held = text.replace(
+        "*BOUNDARY\n DECK, ENCASTRE\n",
+        "*TRANSFORM, NSET=DECK, TYPE=R\n1, 1, 0, -1, 1, 0\n*BOUNDARY\n DECK, 1, 1\n DECK, 3, 6\n",
+    );
+    assert_ne!(held, text, "the tutorial's support line");
+    std::fs::write(&inp, held).expect("write mast.inp");
+    let e = Pipeline::new().run(&load(&dir).unwrap(), None).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert_eq!(
+        e.to_string().replace(&dir.join("project.toml").display().to_string(), "P"),
+        format!(
+            "P:4:1: [model] base: node 1 of set \"DECK\" is held in local axes (*BOUNDARY at {}:58:2 on a \
+             *TRANSFORM node); the base motion and the base force need base supports in global axes",
+            inp.display()
+        )
+    );
+}
+
 #[test]
 fn model_validation_errors() {
     let (_tmp, dir) = tutorial_copy();

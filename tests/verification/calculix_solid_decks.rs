@@ -40,9 +40,10 @@
 //! boxprofile and simplebeampipe3 are not settled. The others are refused with a clear error, for these reasons:
 //! - cyclic symmetry: `*TIE, CYCLIC SYMMETRY` (fullseg, segdyn, segment, segmentbeam,
 //!   segmentface, segmentmass, segmentnum, segmentsuper, segmenttemp, segmenttet,
-//!   segmenttetsms, segststate, sens_freq_disp_cyc_explicit/implicit; `*TIE` itself is read
-//!   since #17, see `calculix_tie_decks.rs`), `*CONTACT PAIR` (beamptied3–6, potied),
-//!   `*TRANSFORM` (multistage, multistage_radial, ringfcontact1–5, segmentbeam2);
+//!   segmenttetsms, segststate, sens_freq_disp_cyc_explicit/implicit, and multistage,
+//!   multistage_radial, ringfcontact1–5, segmentbeam2, whose `*TRANSFORM` is read since #17
+//!   (`calculix_transform_decks.rs`); `*TIE` itself is read since #17, see
+//!   `calculix_tie_decks.rs`), `*CONTACT PAIR` (beamptied3–6, potied);
 //! - prestress: an NLGEOM static step before the frequency step (beamdynamic2, beampisof,
 //!   rotor, and beamptied7, whose tie is read: `calculix_tie_decks.rs` compares it with that
 //!   step taken out), a PERTURBATION frequency step after loads on solids (beamf2, beamf3): compared in

@@ -3,8 +3,8 @@
 //! each, now that `*TIE` is read (issue #17).
 //!
 //! Of the 23 decks with a `*TIE`, 22 tie with `CYCLIC SYMMETRY` (and `MULTISTAGE`): cyclic
-//! symmetric models, not implemented, refused with that said (7 of them first for their
-//! `*TRANSFORM`); beamptied7 — the one plain tie — ties two C3D20R beam segments
+//! symmetric models, not implemented, refused with that said (the 8 with a `*TRANSFORM` read it now: see
+//! `calculix_transform_decks.rs`); beamptied7 — the one plain tie — ties two C3D20R beam segments
 //! face to face (S3 faces of one, S5 of the other: 8-node quadratic faces) but reaches its
 //! frequency step through an NLGEOM static step (prestress of solids, not implemented:
 //! refused). So no deck is compared to its own `.dat.ref`; beamptied7 is compared with its
@@ -59,7 +59,7 @@ fn beamptied7_without_its_nlgeom_step_gives_calculix_frequencies() {
 }
 
 /// Every CalculiX deck with a `*TIE`, unedited, is refused for what it needs beyond the tie
-/// (cyclic symmetry, `*TRANSFORM`, an NLGEOM prestress step), each with its reason.
+/// (cyclic symmetry, an NLGEOM prestress step), each with its reason.
 #[test]
 fn the_other_calculix_tie_decks_are_refused_for_what_they_need_beyond_the_tie() {
     let cyclic = "CYCLIC SYMMETRY is not supported yet";
@@ -79,14 +79,14 @@ fn the_other_calculix_tie_decks_are_refused_for_what_they_need_beyond_the_tie() 
         ("segststate", cyclic),
         ("sens_freq_disp_cyc_explicit", cyclic),
         ("sens_freq_disp_cyc_implicit", cyclic),
-        ("multistage", "*TRANSFORM: not supported yet"),
-        ("multistage_radial", "*TRANSFORM: not supported yet"),
-        ("ringfcontact1", "*TRANSFORM: not supported yet"),
-        ("ringfcontact2", "*TRANSFORM: not supported yet"),
-        ("ringfcontact3", "*TRANSFORM: not supported yet"),
-        ("ringfcontact4", "*TRANSFORM: not supported yet"),
-        ("ringfcontact5", "*TRANSFORM: not supported yet"),
-        ("segmentbeam2", "*TRANSFORM: not supported yet"),
+        ("multistage", cyclic),
+        ("multistage_radial", cyclic),
+        ("ringfcontact1", cyclic),
+        ("ringfcontact2", cyclic),
+        ("ringfcontact3", cyclic),
+        ("ringfcontact4", cyclic),
+        ("ringfcontact5", cyclic),
+        ("segmentbeam2", cyclic),
     ];
     for (name, why) in cases {
         assert!(deck(name).to_uppercase().contains("*TIE"), "{name} has a *TIE");

@@ -51,6 +51,22 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
             model.nsets.keys().cloned().collect::<Vec<_>>().join(", ")
         )));
     };
+    // A base node held in local axes (*TRANSFORM) is held by equations, not supports: its
+    // reactions would be missing from the base force and the base-point centroid.
+    if let Some(eq) = model
+        .equations
+        .iter()
+        .find(|e| e.keyword == "*BOUNDARY" && e.terms.iter().any(|(n, _, _)| base.contains(n)))
+    {
+        let node = eq.terms.iter().find(|(n, _, _)| base.contains(n)).map_or(0, |t| model.nodes[t.0].id.0);
+        return Err(ProjectError::project_file(format!(
+            "{}: [model] base: node {node} of set \"{}\" is held in local axes (*BOUNDARY at {} on a \
+             *TRANSFORM node); the base motion and the base force need base supports in global axes",
+            project.at(m.loc),
+            m.base,
+            eq.loc
+        )));
+    }
     let mut warnings = Vec::new();
     if !base.iter().any(|n| model.supports.iter().any(|s| s.node == *n)) {
         return Err(ProjectError::project_file(format!(
