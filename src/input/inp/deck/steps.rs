@@ -439,3 +439,53 @@ fn preload(held: StepLoads) -> Result<RawPreload, ModelError> {
     }
     Ok(out)
 }
+
+/// Keywords after the frequency step (CalculiX's reading of the rest of the deck).
+impl super::Reader {
+    /// A keyword after the frequency step: whether it is read (CalculiX reads nodes, elements,
+    /// sets, materials and initial conditions wherever they stand, ahead of the steps); steps
+    /// and step data are skipped (they cannot change the modes of an earlier step); other model
+    /// data there is refused (CalculiX never reads it: a *ROTARY INERTIA there would be lost).
+    pub(super) fn after_frequency_keyword(&mut self, kw: &Keyword) -> Result<bool, ModelError> {
+        let name = kw.name.as_str();
+        let skip = |r: &mut Self| -> Result<bool, ModelError> {
+            let n = r.skipped_after.get_or_insert_with(|| (kw.loc.clone(), 0));
+            n.1 += 1;
+            r.block = super::Block::Skip { warning: None, lines: 0 };
+            Ok(false)
+        };
+        if self.skipping_step {
+            if name == "END STEP" {
+                self.skipping_step = false;
+            }
+            return skip(self);
+        }
+        let class = super::keywords::lookup(name).map(|(_, c)| c);
+        match (name, class) {
+            ("STEP", _) => {
+                self.skipping_step = true;
+                skip(self)
+            }
+            ("BOUNDARY" | "CLOAD" | "DLOAD", _) => skip(self),
+            (_, Some(super::Class::Skip(why)))
+                if why.starts_with("loads") || why.starts_with("procedure") =>
+            {
+                skip(self)
+            }
+            // A surface there can only serve the loads of later steps (skipped) or a coupling,
+            // which is refused there.
+            ("NODE" | "ELEMENT" | "NSET" | "ELSET" | "MATERIAL" | "INITIAL CONDITIONS" | "SURFACE", _) => {
+                Ok(true)
+            }
+            _ if super::material_option(name) => Ok(true),
+            (_, Some(super::Class::Read)) => Err(ModelError::new(
+                Some(&kw.loc),
+                Some(kw.entity()),
+                "model data after the frequency step is not read: CalculiX reads only nodes, elements, \
+                 sets, materials and initial conditions placed after the steps; move it before the first \
+                 *STEP",
+            )),
+            _ => Ok(true),
+        }
+    }
+}
