@@ -9,17 +9,7 @@ use deckspec::input::parse_inp_str;
 use deckspec::model::{ElementType, Property};
 use deckspec::modes::{ModalOptions, analyse};
 
-const TYPES: [ElementType; 9] = [
-    ElementType::C3D4,
-    ElementType::C3D6,
-    ElementType::C3D8,
-    ElementType::C3D8I,
-    ElementType::C3D8R,
-    ElementType::C3D10,
-    ElementType::C3D15,
-    ElementType::C3D20,
-    ElementType::C3D20R,
-];
+use deckspec::element::solid::TYPES;
 
 #[test]
 fn every_solid_type_reads_to_the_generators_model_and_modes() {

@@ -33,6 +33,7 @@
 //!   stress; what remains is quadratic in the load, and the two theories' quadratic terms
 //!   differ).
 
+use crate::common::reference_hz;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -41,21 +42,6 @@ use deckspec::input::{parse_inp_str, read_inp};
 use deckspec::modes::{ModalOptions, analyse};
 
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference-decks/calculix");
-
-/// The CYCLES/TIME column of the first EIGENVALUE OUTPUT table of a ccx `.dat` file.
-fn reference_hz(dat: &str) -> Vec<f64> {
-    let mut lines = dat.lines().skip_while(|l| !l.contains("E I G E N V A L U E   O U T P U T")).skip(1);
-    let mut out = Vec::new();
-    for l in lines.by_ref() {
-        let f: Vec<&str> = l.split_whitespace().collect();
-        if f.len() == 5 && f[0].parse::<usize>().is_ok() {
-            out.push(f[3].parse::<f64>().expect("CYCLES/TIME"));
-        } else if !out.is_empty() {
-            break;
-        }
-    }
-    out
-}
 
 /// deckspec's and ccx's frequencies (Hz) of deck `name`.
 fn frequencies(name: &str) -> (Vec<f64>, Vec<f64>) {

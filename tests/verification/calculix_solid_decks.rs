@@ -68,6 +68,7 @@
 //! k/m = 10/6.24e-11 = 1.602564e11 for a rigid block: the block's flexibility shows at 4e-5,
 //! above the tolerance, so the comparison checks the coupling of spring and block.
 
+use crate::common::reference_hz;
 use std::path::Path;
 
 use deckspec::eigen::EigenOptions;
@@ -116,21 +117,6 @@ const DECKS: [&str; 33] = [
     "spring5",
     "transition",
 ];
-
-/// The CYCLES/TIME column of the first EIGENVALUE OUTPUT table of a ccx `.dat` file.
-pub(crate) fn reference_hz(dat: &str) -> Vec<f64> {
-    let mut lines = dat.lines().skip_while(|l| !l.contains("E I G E N V A L U E   O U T P U T")).skip(1);
-    let mut out = Vec::new();
-    for l in lines.by_ref() {
-        let f: Vec<&str> = l.split_whitespace().collect();
-        if f.len() == 5 && f[0].parse::<usize>().is_ok() {
-            out.push(f[3].parse::<f64>().expect("CYCLES/TIME"));
-        } else if !out.is_empty() {
-            break;
-        }
-    }
-    out
-}
 
 #[test]
 fn calculix_solid_decks_give_calculix_frequencies() {

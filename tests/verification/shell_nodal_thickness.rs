@@ -28,7 +28,7 @@ use deckspec::eigen::EigenOptions;
 use deckspec::input::read_inp;
 use deckspec::modes::{ModalOptions, analyse};
 
-use crate::calculix_solid_decks::reference_hz;
+use crate::common::reference_hz;
 
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference-decks/calculix");
 

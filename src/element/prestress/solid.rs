@@ -121,21 +121,6 @@ fn iso_geometric<const N: usize>(
     Ok(k)
 }
 
-/// C3D8R's mean derivatives b̄_a = (1/V) ∫ ∇N_a dV (exact at 2 × 2 × 2) and V.
-fn mean_derivatives(xyz: &[[f64; 3]; 8]) -> Result<([[f64; 3]; 8], f64), SolidError> {
-    let pts = points(xyz, shape::hex8, &gauss::HEX2, &HEX)?;
-    let volume: f64 = pts.iter().map(|(w, _)| w).sum();
-    let mut b = [[0.0; 3]; 8];
-    for (w, g) in &pts {
-        for a in 0..8 {
-            for k in 0..3 {
-                b[a][k] += w * g[a][k] / volume;
-            }
-        }
-    }
-    Ok((b, volume))
-}
-
 /// C3D8I's derivative sets at the 2 × 2 × 2 points: the 8 nodal ones and the 3 incompatible
 /// modes' (Taylor's form, as `solid::c3d8i`), with w det J.
 fn incompatible_points(xyz: &[[f64; 3]; 8]) -> Result<Vec<Weighted<11>>, SolidError> {
@@ -213,7 +198,7 @@ pub fn point_stresses(
         ElementType::C3D8 => iso_stresses(nodes::<8>(kind, xyz)?, shape::hex8, &gauss::HEX2, &HEX, mat, u),
         ElementType::C3D8I => c3d8i_stresses(nodes::<8>(kind, xyz)?, mat, u),
         ElementType::C3D8R => {
-            let (b, _) = mean_derivatives(nodes::<8>(kind, xyz)?)?;
+            let (b, _) = crate::element::solid::c3d8r::mean_derivatives(nodes::<8>(kind, xyz)?)?;
             Ok(stresses_at(&[&b[..]], mat, u))
         }
         ElementType::C3D10 => iso_stresses(nodes::<10>(kind, xyz)?, shape::tet10, &gauss::TET4, &TET, mat, u),
@@ -244,7 +229,7 @@ pub fn geometric(
             iso_geometric(nodes::<8>(kind, xyz)?, shape::hex8, &gauss::HEX2, &HEX, stresses)
         }
         ElementType::C3D8R => {
-            let (b, volume) = mean_derivatives(nodes::<8>(kind, xyz)?)?;
+            let (b, volume) = crate::element::solid::c3d8r::mean_derivatives(nodes::<8>(kind, xyz)?)?;
             let mut k = DMatrix::zeros(24, 24);
             if let Some(s) = stresses.first() {
                 add_geometric(&mut k, &b, volume, &tensor(s));

@@ -39,8 +39,9 @@ pub const LUMPING: Lumping = Lumping::RowSum;
 /// `shape8hr.f`: 0.0005).
 pub const HOURGLASS_COEFFICIENT: f64 = 0.0005;
 
-/// The mean derivatives b_a (8 × 3) and the volume V, every 2 × 2 × 2 point checked.
-fn mean_derivatives(xyz: &[[f64; 3]; 8]) -> Result<([[f64; 3]; 8], f64), SolidError> {
+/// The mean derivatives b_a (8 × 3) and the volume V, every 2 × 2 × 2 point checked (also
+/// the uniform-strain stress stiffness, `element::prestress::solid`).
+pub(crate) fn mean_derivatives(xyz: &[[f64; 3]; 8]) -> Result<([[f64; 3]; 8], f64), SolidError> {
     let tol = det_tolerance(check_coords(xyz)?, &HEX);
     let mut b = [[0.0; 3]; 8];
     let mut volume = 0.0;

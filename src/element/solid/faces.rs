@@ -190,18 +190,6 @@ mod tests {
     use super::*;
     use crate::element::solid::shape::{HEX_NODES, TET_NODES, WEDGE_NODES};
 
-    const SOLIDS: [ElementType; 9] = [
-        ElementType::C3D4,
-        ElementType::C3D6,
-        ElementType::C3D8,
-        ElementType::C3D8I,
-        ElementType::C3D8R,
-        ElementType::C3D10,
-        ElementType::C3D15,
-        ElementType::C3D20,
-        ElementType::C3D20R,
-    ];
-
     fn reference_nodes(ty: ElementType) -> Vec<[f64; 3]> {
         let n = ty.node_count();
         match ty {
@@ -230,7 +218,7 @@ mod tests {
     /// coordinates are 0, ±1 and 0.5).
     #[test]
     fn faces_are_closed_inward_and_their_midsides_are_on_their_edges() {
-        for ty in SOLIDS {
+        for ty in crate::element::solid::TYPES {
             let x = reference_nodes(ty);
             let n = x.len();
             let centroid = x.iter().fold([0.0; 3], |c, p| {
