@@ -23,18 +23,7 @@ const G3: f64 = 0.774_596_669_241_483_4; // √(3/5)
 
 fn rule(shape: FaceShape) -> Vec<(f64, f64, f64)> {
     if shape.is_triangle() {
-        const A: f64 = 0.445_948_490_915_965;
-        const B: f64 = 0.091_576_213_509_771;
-        const WA: f64 = 0.111_690_794_839_005;
-        const WB: f64 = 0.054_975_871_827_661;
-        vec![
-            (A, A, WA),
-            (1.0 - 2.0 * A, A, WA),
-            (A, 1.0 - 2.0 * A, WA),
-            (B, B, WB),
-            (1.0 - 2.0 * B, B, WB),
-            (B, 1.0 - 2.0 * B, WB),
-        ]
+        faces::TRI_RULE_6.to_vec()
     } else {
         let p = [(-G3, 5.0 / 9.0), (0.0, 8.0 / 9.0), (G3, 5.0 / 9.0)];
         (0..9).map(|k| (p[k % 3].0, p[k / 3].0, p[k % 3].1 * p[k / 3].1)).collect()

@@ -27,20 +27,7 @@ const TRI3: [(f64, f64, f64); 3] =
     [(1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0), (2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0), (1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0)];
 
 /// Dunavant's 6-point rule of degree 4 (IJNME 21, 1985), weights sum to ½.
-const TRI6: [(f64, f64, f64); 6] = {
-    const A: f64 = 0.445_948_490_915_965;
-    const B: f64 = 0.091_576_213_509_771;
-    const WA: f64 = 0.111_690_794_839_005;
-    const WB: f64 = 0.054_975_871_827_661;
-    [
-        (A, A, WA),
-        (1.0 - 2.0 * A, A, WA),
-        (A, 1.0 - 2.0 * A, WA),
-        (B, B, WB),
-        (1.0 - 2.0 * B, B, WB),
-        (B, 1.0 - 2.0 * B, WB),
-    ]
-};
+const TRI6: [(f64, f64, f64); 6] = crate::element::solid::faces::TRI_RULE_6;
 
 /// Quadratic triangle shape functions and derivatives at (r, s).
 fn shape(r: f64, s: f64) -> Shape {

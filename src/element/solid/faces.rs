@@ -30,6 +30,24 @@ pub enum FaceShape {
     Quad8,
 }
 
+/// Dunavant's 6-point rule (degree 4) on the triangle ξ, η ≥ 0, ξ + η ≤ 1: (ξ, η, weight),
+/// the weights summing to ½ (the triangle's area). Used on triangular faces and by the
+/// 6-node shell.
+pub const TRI_RULE_6: [(f64, f64, f64); 6] = {
+    const A: f64 = 0.445_948_490_915_965;
+    const B: f64 = 0.091_576_213_509_771;
+    const WA: f64 = 0.111_690_794_839_005;
+    const WB: f64 = 0.054_975_871_827_661;
+    [
+        (A, A, WA),
+        (1.0 - 2.0 * A, A, WA),
+        (A, 1.0 - 2.0 * A, WA),
+        (B, B, WB),
+        (1.0 - 2.0 * B, B, WB),
+        (B, 1.0 - 2.0 * B, WB),
+    ]
+};
+
 /// The values and natural derivatives of a face's shape functions at one point; only the
 /// first [`FaceShape::node_count`] entries are used.
 #[derive(Debug, Clone, Copy, PartialEq)]

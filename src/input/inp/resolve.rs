@@ -11,6 +11,7 @@ mod properties;
 mod surfaces;
 mod ties;
 mod transform;
+mod vec3;
 
 use std::collections::{HashMap, HashSet};
 

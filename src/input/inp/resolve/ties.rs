@@ -22,6 +22,7 @@
 //! a slave node of a beam or shell element (its rotations: CalculiX expands such elements
 //! into solids before it ties them).
 
+use super::vec3::{cross, dot, sub};
 use std::collections::{HashMap, HashSet};
 
 use super::super::deck::Deck;
@@ -257,18 +258,6 @@ pub(super) fn ties(
 /// A length for messages: shortest round-trip form.
 fn fmt_len(x: f64) -> String {
     format!("{x:e}")
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 /// The area of a face from its corners (exact for a planar face; a quadratic face's

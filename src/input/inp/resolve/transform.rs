@@ -15,6 +15,7 @@
 //! everywhere (outputs too). A constraint or spring that would read the node's DOFs in
 //! other axes (`*MPC`, `*RIGID BODY`, couplings, ties, SPRING1/SPRING2) is refused.
 
+use super::vec3::{cross, dot, norm, sub};
 use std::collections::{BTreeMap, HashMap};
 
 use super::super::deck::{Deck, RawTransform};
@@ -38,22 +39,6 @@ pub(super) struct Axes {
 
 /// The local axes of every transformed node, by node index.
 pub(super) type Frames = HashMap<usize, Axes>;
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
 
 fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
     [a[0] * s, a[1] * s, a[2] * s]
