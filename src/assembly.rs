@@ -440,6 +440,49 @@ pub fn write_matrix_market(a: &SparseColMat<usize, f64>, path: &std::path::Path)
 mod tests {
     use super::*;
 
+    /// |A| X from the upper triangle with the absolute values taken on the fly equals the
+    /// product with |A| built entry by entry, to the bit (|a| is exact, the order of the sums
+    /// is the same), for narrow and wide blocks; and A X itself matches the dense product
+    /// (to 1e-14: the order of the sums differs).
+    #[test]
+    fn the_abs_product_equals_the_product_with_the_absolute_matrix() {
+        use faer::sparse::Triplet;
+        let n = 7;
+        let mut t = Vec::new();
+        for j in 0..n {
+            for i in 0..=j {
+                if (i + 2 * j) % 3 != 1 || i == j {
+                    let v = ((i * 7 + j * 3) % 11) as f64 - 5.5 + 0.25 * i as f64;
+                    t.push(Triplet::new(i, j, v));
+                }
+            }
+        }
+        let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &t).expect("matrix");
+        let mut abs = a.clone();
+        abs.val_mut().iter_mut().for_each(|v| *v = v.abs());
+        for cols in [3, 11] {
+            let x = faer::Mat::<f64>::from_fn(n, cols, |i, j| (i as f64 - 2.0) * 0.3 + j as f64 * 0.7 - 1.1);
+            let (mut y1, mut y2) = (faer::Mat::<f64>::zeros(n, cols), faer::Mat::<f64>::zeros(n, cols));
+            sym_upper_abs_mul_block(&a, x.as_ref(), y1.as_mut());
+            sym_upper_mul_block(&abs, x.as_ref(), y2.as_mut());
+            assert_eq!(y1, y2, "{cols} columns");
+            let mut y = faer::Mat::<f64>::zeros(n, cols);
+            sym_upper_mul_block(&a, x.as_ref(), y.as_mut());
+            for c in 0..cols {
+                for i in 0..n {
+                    let dense: f64 = (0..n)
+                        .map(|k| {
+                            let (r, q) = if i <= k { (i, k) } else { (k, i) };
+                            t.iter().filter(|e| e.row == r && e.col == q).map(|e| e.val).sum::<f64>()
+                                * x[(k, c)]
+                        })
+                        .sum();
+                    assert!((y[(i, c)] - dense).abs() < 1e-14 * (1.0 + dense.abs()), "({i}, {c})");
+                }
+            }
+        }
+    }
+
     #[test]
     fn upper_pattern_sorts_merges_and_keeps_every_diagonal() {
         // Order 4; (0, 2) twice, (1, 1) twice, rows given out of order; no pair reaches the
