@@ -361,6 +361,12 @@ fn requests(front: &ImportedFront, o: &OutputSpec) -> Result<Vec<OutputRequest>,
                             "element {id} is a truss (T3D2): it carries only the axial force, component = \"n\""
                         ));
                     }
+                    if o.mid {
+                        return Err(format!(
+                            "element {id} is a truss (T3D2): it has no middle node; end = \"mid\" applies to \
+                             three-node beams (B32, B32R)"
+                        ));
+                    }
                     if o.components.contains(&SectionComponent::N) {
                         out.push(OutputRequest {
                             name: format!("{prefix} N"),
@@ -378,6 +384,16 @@ fn requests(front: &ImportedFront, o: &OutputSpec) -> Result<Vec<OutputRequest>,
                                 end: Some(end),
                                 component: FILE[c.index()].into(),
                             },
+                        });
+                    }
+                }
+                if o.mid {
+                    // a B32/B32R's middle node, as deckspec's own export names it
+                    // (crate::outputs::element_forces)
+                    for &c in &o.components {
+                        out.push(OutputRequest {
+                            name: format!("{prefix} mid {}", c.label()),
+                            what: Requested::Named(format!("element {id} mid {}", FILE[c.index()])),
                         });
                     }
                 }

@@ -448,3 +448,136 @@ fn truss_axial_force_takes_its_stiffness_share_and_has_no_other_component() {
         "{err}"
     );
 }
+
+/// A 10 m cantilever along z of four B32 (or B32R) elements (nodes every 1.25 m, the middle
+/// node of element e at z = 2.5 e + 1.25), RECT 0.1 × 0.2 m with n1 = x, practically massless
+/// (ρ = 1e-3 kg/m³: 2e-4 kg, 2e-7 of the tip), and a 1000 kg tip mass: the model of
+/// tests/compute/beam3_outputs.rs, here through a project.
+fn b32_project(kind: &str, output: &str) -> (tempfile::TempDir, PathBuf) {
+    use std::fmt::Write;
+    let mut inp = String::from("*NODE\n");
+    for i in 0..9 {
+        writeln!(inp, "{}, 0, 0, {}", i + 1, 1.25 * i as f64).expect("string");
+    }
+    writeln!(
+        inp,
+        "*NSET, NSET=DECK\n1\n*ELEMENT, TYPE={kind}, ELSET=B\n1, 1, 2, 3\n2, 3, 4, 5\n3, 5, 6, 7\n4, 7, 8, 9"
+    )
+    .expect("string");
+    inp += "*ELEMENT, TYPE=MASS, ELSET=TIP\n5, 9\n*MASS, ELSET=TIP\n1000\n";
+    inp += "*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n1e-3\n";
+    inp += "*BEAM SECTION, ELSET=B, MATERIAL=STEEL, SECTION=RECT\n0.1, 0.2\n1, 0, 0\n";
+    inp += "*BOUNDARY\nDECK, ENCASTRE\n";
+    let tmp = tempfile::tempdir().expect("temp dir");
+    std::fs::write(tmp.path().join("b32.inp"), inp).expect("write inp");
+    std::fs::write(
+        tmp.path().join("sa.csv"),
+        "# quantity_unit = m_s-2\nperiod_s,xi_0.05\n0.0001,1.0\n100.0,1.0\n",
+    )
+    .expect("write spectrum");
+    let toml = format!(
+        "[model]\nfile = \"b32.inp\"\nmodes = 4\nbase = \"DECK\"\n\n[damping]\nconstant = 0.05\n\n\
+         [[case]]\nname = \"flat\"\ndesign_spectrum = \"sa.csv\"\n\n[[output]]\nname = \"s\"\n{output}\n"
+    );
+    std::fs::write(tmp.path().join("project.toml"), toml).expect("write project");
+    let dir = tmp.path().to_path_buf();
+    (tmp, dir)
+}
+
+#[test]
+fn b32_section_forces_at_the_ends_and_the_middle_equal_the_tip_inertia() {
+    // Quasi-static response to a steady base acceleration a in x (as for the B33 above): the
+    // only load is the tip's d'Alembert force F = −m a along x, so a cut at z carries
+    // V1 (`vy`, along n1 = x) = F and M2 (`mz`) = (10 − z) F, on the ends and on the middle
+    // node alike; N, V2, T and M1 vanish. The beam's own mass is 2e-7 of the tip: 1e-6.
+    let (m, a) = (1000.0, 1.5);
+    for kind in ["B32", "B32R"] {
+        let mut all = Vec::new();
+        for end in ["end = 1", "end = 2", "end = \"mid\""] {
+            let (_tmp, dir) =
+                b32_project(kind, &format!("elset = \"b\"\nquantity = \"section_force\"\n{end}"));
+            let basis = basis_of(&dir);
+            all.extend(basis.outputs.iter().map(|o| o.name.clone()));
+            let qs = |name: &str| -> f64 {
+                let o =
+                    basis.outputs.iter().find(|o| o.name == name).unwrap_or_else(|| panic!("{kind}: {name}"));
+                (0..basis.len())
+                    .map(|r| -o.modal[r] * basis.participation[r][0] * a / basis.omega[r].powi(2))
+                    .sum()
+            };
+            let (label, offset) = match end {
+                "end = 1" => ("end1", 0.0),
+                "end = 2" => ("end2", 2.5),
+                _ => ("mid", 1.25),
+            };
+            assert_eq!(basis.outputs.len(), 4 * 6, "{kind} {end}");
+            for e in 1..=4 {
+                let z = 2.5 * (e - 1) as f64 + offset;
+                let f = -m * a;
+                let want =
+                    [("Vy", f), ("Mz", (10.0 - z) * f), ("N", 0.0), ("Vz", 0.0), ("T", 0.0), ("My", 0.0)];
+                for (c, w) in want {
+                    let name = format!("s element {e} {label} {c}");
+                    let got = qs(&name);
+                    assert!((got - w).abs() <= 1e-6 * m * a * 10.0, "{kind} {name}: {got} vs {w}");
+                }
+            }
+        }
+        // without `end`, both ends (as for every beam); the middle node only when asked
+        let (_tmp, dir) = b32_project(kind, "element = 1\nquantity = \"section_force\"\ncomponent = \"mz\"");
+        let names: Vec<String> = basis_of(&dir).outputs.iter().map(|o| o.name.clone()).collect();
+        assert_eq!(names, ["s end1 Mz", "s end2 Mz"]);
+        let (_tmp, dir) =
+            b32_project(kind, "element = 1\nquantity = \"section_force\"\ncomponent = \"mz\"\nend = \"mid\"");
+        let names: Vec<String> = basis_of(&dir).outputs.iter().map(|o| o.name.clone()).collect();
+        assert_eq!(names, ["s mid Mz"]);
+        assert_eq!(all.len(), 3 * 24);
+    }
+}
+
+#[test]
+fn a_wrong_section_force_location_is_an_error_on_each_element_type() {
+    // the message without the project file's path (a temporary folder)
+    let run_err = |dir: &Path| -> String {
+        let mut p = Pipeline::new();
+        p.disk_cache = false;
+        let e = match load(dir) {
+            Err(e) => e.to_string(),
+            Ok(project) => p.run(&project, None).expect_err("a wrong location").to_string(),
+        };
+        let path = dir.join("project.toml").display().to_string();
+        e.strip_prefix(&path).map_or(e.clone(), |rest| format!("project.toml{rest}"))
+    };
+    // B32: 1, 2 and "mid" only
+    for (end, shown) in [("3", "3"), ("0", "0"), ("\"middle\"", "\"middle\""), ("1.5", "1.5")] {
+        let (_tmp, dir) =
+            b32_project("B32", &format!("element = 1\nquantity = \"section_force\"\nend = {end}"));
+        assert_eq!(
+            run_err(&dir),
+            format!(
+                "project.toml:13:1: [[output]] \"s\": end = {shown}: an element end is 1 or 2; the middle node of a \
+                 B32/B32R is end = \"mid\""
+            )
+        );
+    }
+    // B33 and T3D2: no middle node
+    let (_tmp, dir) = truss_project("element = 1\nquantity = \"section_force\"\nend = \"mid\"");
+    assert_eq!(
+        run_err(&dir),
+        "project.toml:14:1: [[output]] \"bar\": element 1 is B33: it has no middle node; end = \"mid\" applies to \
+         three-node beams (B32, B32R), end = 1 or 2 to its ends"
+    );
+    let (_tmp, dir) = truss_project("element = 2\nquantity = \"section_force\"\nend = \"mid\"");
+    assert_eq!(
+        run_err(&dir),
+        "project.toml:14:1: [[output]] \"bar\": element 2 is T3D2: it has no middle node; end = \"mid\" applies to \
+         three-node beams (B32, B32R), end = 1 or 2 to its ends"
+    );
+    // beam stresses are at the ends of two-node beams only
+    let (_tmp, dir) =
+        truss_project("element = 1\nquantity = \"beam_stress\"\npoint = [0.0, 0.0]\nend = \"mid\"");
+    assert_eq!(
+        run_err(&dir),
+        "project.toml:14:1: [[output]] \"bar\": end = \"mid\": an element end is 1 or 2"
+    );
+}

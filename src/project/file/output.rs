@@ -30,7 +30,9 @@ pub(super) struct RawOutput {
     elset: Option<String>,
     quantity: OutputQuantity,
     dof: Option<DofName>,
-    end: Option<u8>,
+    /// 1 | 2, or "mid" (section forces of a B32/B32R): read as a value so that a wrong one
+    /// gets deckspec's message rather than serde's.
+    end: Option<toml::Value>,
     component: Option<SectionComponent>,
     point: Option<Vec<f64>>,
     limit: Option<f64>,
@@ -95,6 +97,7 @@ pub(super) fn output(cx: &Ctx, o: &Spanned<RawOutput>) -> Result<OutputSpec, Pro
         quantity: r.quantity,
         dofs,
         ends: Vec::new(),
+        mid: false,
         components: Vec::new(),
         components_given: false,
         point_m: None,
@@ -127,6 +130,7 @@ fn shell_stress_output(
         quantity: OutputQuantity::ShellStress,
         dofs: Vec::new(),
         ends: Vec::new(),
+        mid: false,
         components: Vec::new(),
         components_given: false,
         point_m: None,
@@ -167,10 +171,10 @@ fn beam_stress_output(
             )));
         }
     };
-    let ends = match r.end {
+    let ends = match r.end.as_ref().map(end_number) {
         None => vec![1, 2],
-        Some(e @ (1 | 2)) => vec![e],
-        Some(e) => return Err(err(&format!("end = {e}: an element end is 1 or 2"))),
+        Some(Some(e)) => vec![e],
+        Some(None) => return Err(err(&format!("end = {}: an element end is 1 or 2", r.end_text()))),
     };
     Ok(OutputSpec {
         name: r.name.clone(),
@@ -178,6 +182,7 @@ fn beam_stress_output(
         quantity: OutputQuantity::BeamStress,
         dofs: Vec::new(),
         ends,
+        mid: false,
         components: Vec::new(),
         components_given: false,
         point_m: Some(point),
@@ -186,7 +191,8 @@ fn beam_stress_output(
     })
 }
 
-/// `quantity = "section_force"`: element or elset, optional end (1 | 2, default both) and
+/// `quantity = "section_force"`: element or elset, optional end (1 | 2, default both; "mid":
+/// the middle node of a B32/B32R, checked against the element types in the parse stage) and
 /// component (default all six).
 fn section_force_output(
     r: &RawOutput,
@@ -204,10 +210,18 @@ fn section_force_output(
         (None, Some(s)) => OutputTarget::Elset(s.clone()),
         _ => return Err(err("section_force: give exactly one of element (id) and elset")),
     };
-    let ends = match r.end {
-        None => vec![1, 2],
-        Some(e @ (1 | 2)) => vec![e],
-        Some(e) => return Err(err(&format!("end = {e}: an element end is 1 or 2"))),
+    let (ends, mid) = match r.end.as_ref() {
+        None => (vec![1, 2], false),
+        Some(toml::Value::String(m)) if m == "mid" => (Vec::new(), true),
+        Some(e) => match end_number(e) {
+            Some(e) => (vec![e], false),
+            None => {
+                return Err(err(&format!(
+                    "end = {}: an element end is 1 or 2; the middle node of a B32/B32R is end = \"mid\"",
+                    r.end_text()
+                )));
+            }
+        },
     };
     let components = r.component.map_or_else(|| SectionComponent::ALL.to_vec(), |c| vec![c]);
     if r.limit.is_some() && r.component.is_none() {
@@ -222,10 +236,26 @@ fn section_force_output(
         quantity: OutputQuantity::SectionForce,
         dofs: Vec::new(),
         ends,
+        mid,
         components,
         components_given: r.component.is_some(),
         point_m: None,
         limit: r.limit,
         loc,
     })
+}
+
+/// An element end 1 or 2 as written (`None` for anything else).
+fn end_number(v: &toml::Value) -> Option<u8> {
+    match v {
+        toml::Value::Integer(e @ (1 | 2)) => u8::try_from(*e).ok(),
+        _ => None,
+    }
+}
+
+impl RawOutput {
+    /// The `end` value as written in the file (a string quoted), for messages.
+    fn end_text(&self) -> String {
+        self.end.as_ref().map(ToString::to_string).unwrap_or_default()
+    }
 }

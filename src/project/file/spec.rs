@@ -226,6 +226,10 @@ pub struct OutputSpec {
     /// Section forces: the element ends wanted (1, 2); empty for other quantities.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub ends: Vec<u8>,
+    /// Section forces: the middle node of a B32/B32R wanted (`end = "mid"`; then `ends` is
+    /// empty). Not serialised when false, so the content keys of other outputs are as before.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub mid: bool,
     /// Section forces: the components wanted; empty for other quantities.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub components: Vec<SectionComponent>,

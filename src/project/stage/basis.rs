@@ -122,7 +122,8 @@ pub fn basis_stage(
 }
 
 /// The section-force outputs of one `[[output]]`: per element, per end, per component, named
-/// `<name> end1 My` (one element) or `<name> element 12 end1 My` (a set); a truss gives its
+/// `<name> end1 My` (one element) or `<name> element 12 end1 My` (a set), `<name> mid My` for
+/// the middle node of a B32/B32R (`end = "mid"`); a truss gives its
 /// axial force once, `<name> N` / `<name> element 12 N`.
 fn section_force_outputs(
     project: &Project,
@@ -150,10 +151,14 @@ fn section_force_outputs(
             }
             continue;
         }
-        for &end in &o.ends {
+        // a B32/B32R gives end1, end2 and then mid (crate::outputs::element_forces); the parse
+        // stage allows `end = "mid"` on those only
+        let points = o.ends.iter().map(|&end| (6 * (usize::from(end) - 1), format!("end{end}")));
+        let mid = (o.mid && all.len() == 18).then(|| (12, "mid".to_string()));
+        for (first, label) in points.chain(mid) {
             for &comp in &o.components {
-                let mut c = all[6 * (usize::from(end) - 1) + comp.index()].clone();
-                c.name = format!("{prefix} end{end} {}", comp.label());
+                let mut c = all[first + comp.index()].clone();
+                c.name = format!("{prefix} {label} {}", comp.label());
                 out.push(c);
             }
         }

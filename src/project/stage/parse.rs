@@ -195,28 +195,40 @@ fn checked_output_elements(
 }
 
 /// The elements of a `section_force` output, checked: they exist, and are beams or trusses
-/// (a truss has only the axial force `n`).
+/// (a truss has only the axial force `n`); `end = "mid"` only on three-node beams (B32,
+/// B32R), whose middle node it names.
 pub fn section_force_elements(
     project: &Project,
     model: &Model,
     o: &OutputSpec,
 ) -> Result<Vec<crate::model::ElemIdx>, ProjectError> {
     use crate::model::ElementType;
+    let no_middle = |el: &crate::model::Element| {
+        format!(
+            "element {} is {}: it has no middle node; end = \"mid\" applies to three-node beams (B32, B32R), \
+             end = 1 or 2 to its ends",
+            el.id.0,
+            el.kind.name()
+        )
+    };
     checked_output_elements(project, model, o, |el| match el.kind {
-        ElementType::B31 | ElementType::B33 => Ok(()),
+        ElementType::B31 | ElementType::B33 if o.mid => Err(no_middle(el)),
+        ElementType::B31 | ElementType::B33 | ElementType::B32 | ElementType::B32R => Ok(()),
         ElementType::T3D2 => {
             if o.components_given && o.components.iter().any(|c| *c != SectionComponent::N) {
                 Err(format!(
                     "element {} is a truss (T3D2): it carries only the axial force, component = \"n\"",
                     el.id.0
                 ))
+            } else if o.mid {
+                Err(no_middle(el))
             } else {
                 Ok(())
             }
         }
         other => Err(format!(
-            "element {} is {}: section forces are available for beams (B31, B33) and trusses (T3D2); \
-             shell results are stresses",
+            "element {} is {}: section forces are available for beams (B31, B33, B32, B32R) and trusses \
+             (T3D2); shell results are stresses",
             el.id.0,
             other.name()
         )),
