@@ -81,11 +81,46 @@ pub fn rect_torsion(a: f64, b: f64) -> f64 {
 /// wall 1e-4 thick, as CalculiX's U-profile test does, then gets J ≈ 846 mm⁴ instead of the
 /// Bredt term alone, 10.4 mm⁴).
 pub fn box_torsion(a: f64, b: f64, t: [f64; 4]) -> f64 {
+    let (bredt, open) = box_torsion_parts(a, b, t);
+    bredt + open
+}
+
+/// The two terms of [`box_torsion`]: the closed cell's Bredt–Batho 4 A_m² / Σ sᵢ/tᵢ and the
+/// walls' open Σ sᵢ tᵢ³/3 (m⁴).
+fn box_torsion_parts(a: f64, b: f64, t: [f64; 4]) -> (f64, f64) {
     let [t1, t2, t3, t4] = t;
     let (am, bm) = (a - f64::midpoint(t1, t3), b - f64::midpoint(t2, t4));
     let bredt = 4.0 * (am * bm).powi(2) / (bm / t1 + am / t2 + bm / t3 + am / t4);
     let open = (bm * (t1.powi(3) + t3.powi(3)) + am * (t2.powi(3) + t4.powi(3))) / 3.0;
-    bredt + open
+    (bredt, open)
+}
+
+/// Whether `shape` is an open thin-walled section, whose torsional stiffness a beam without
+/// warping (Saint-Venant's GJ alone) underestimates where the warping is held: an I-section,
+/// and a BOX whose closed cell carries less of J than its walls' open Σ s t³/3 (a channel
+/// written as a box with one wall nearly absent, as CalculiX's U-profile test does: Bredt
+/// 10.4 mm⁴ against 846 mm⁴ open; a box of even walls has the Bredt term O(a²/t²) larger).
+/// `Some` with the shape as the input writes it, for a message; `None` for closed and solid
+/// shapes (RECT, CIRC, PIPE, a closed BOX: their warping is negligible) and for GENERAL,
+/// whose shape is not known.
+pub fn open_thin_walled(shape: &SectionShape) -> Option<String> {
+    match *shape {
+        SectionShape::I { .. } => Some("SECTION=I".to_string()),
+        SectionShape::Box { a, b, t } => {
+            let (bredt, open) = box_torsion_parts(a, b, t);
+            // thinnest wall first in the index order t1..t4
+            let (k, tk) =
+                t.iter().enumerate().fold((0, t[0]), |m, (k, &tk)| if tk < m.1 { (k, tk) } else { m });
+            (bredt < open).then(|| {
+                format!(
+                    "SECTION=BOX with wall t{} = {tk} (its closed cell carries less torsion than its walls' open \
+                     Σ s t³/3: a channel written as a box)",
+                    k + 1
+                )
+            })
+        }
+        _ => None,
+    }
 }
 
 /// Cowper's shear coefficient of a solid rectangle, 10(1+ν)/(12+11ν).

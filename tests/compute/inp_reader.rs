@@ -189,6 +189,12 @@ fn crane_warnings_name_keyword_and_line() {
          constants do not change K or M; ignored",
             "tests/data/inp/valid/crane.inp:127:1: warning: *CLOAD: loads do not enter a frequency analysis; ignored \
          (1 data line)",
+            // the kingpost's I-section (the BOX of the jib is closed); text checked in beam_open_sections.rs
+            "tests/data/inp/valid/crane.inp:77:1: warning: *BEAM SECTION ELSET=KINGPOST: SECTION=I is an open \
+         thin-walled section: the beams carry torsion by Saint-Venant's GJ alone, without warping (Vlasov) or the \
+         shear centre's offset, which underestimates the torsional stiffness of an open section where its warping \
+         is held (CalculiX's U-profile cantilever: torsion mode 39.0 Hz Saint-Venant, 37–46 Hz by Vlasov's \
+         theory); where these members' torsion matters, model them with shells (S4, S8R)",
         ]
     );
 }

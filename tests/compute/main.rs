@@ -5,6 +5,7 @@
 mod common;
 
 mod beam3_outputs;
+mod beam_open_sections;
 mod beam_quadratic;
 mod beam_sections;
 mod beam_stress;

@@ -275,4 +275,20 @@ fn uprofile_bending_modes_agree_with_calculix_and_torsion_is_saint_venant() {
     // ccx has no mode between its second (32.2 Hz) and third (81.3 Hz, bending) where the
     // torsion mode of the channel lies (37–46 Hz by Vlasov's theory, 39.0 in deckspec)
     assert!(!want.iter().any(|&w| (35.0..75.0).contains(&w)), "ccx lists a mode in 35–75 Hz: {want:?}");
+    // and deckspec says so: the open-section warning, once, at the *BEAM SECTION line
+    let open: Vec<String> = model
+        .warnings
+        .iter()
+        .map(ToString::to_string)
+        .filter(|w| w.contains("open thin-walled section"))
+        .collect();
+    assert_eq!(open.len(), 1, "{open:?}");
+    assert!(
+        open[0].contains(
+            "uprofile.inp:25:1: warning: *BEAM SECTION ELSET=ELALL: SECTION=BOX with wall t1 = 0.0001 (its \
+             closed cell carries less torsion than its walls' open Σ s t³/3: a channel written as a box) is an open \
+             thin-walled section"
+        ),
+        "{open:?}"
+    );
 }
