@@ -57,6 +57,7 @@ mod shell_nodal_thickness;
 mod shell_plate;
 mod shell_quadratic;
 mod shell_quadratic_stress;
+mod shell_s6_stress;
 mod shell_stress;
 mod solid_assembly;
 mod solid_element;

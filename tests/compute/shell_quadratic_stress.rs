@@ -13,9 +13,9 @@
 //! roughly. A sign or frame error would be 200 %, a lost factor 2 50 %; the mid-surface
 //! stress is zero to 1e-6 (no membrane force in this mode).
 //!
-//! S6 is not checked here: its stress frame has e₁ along the side 1–2, so on the strip's
-//! triangles σ₁₁ mixes σxx and τxy; on this one-triangle-wide mesh the values measured (rotated
-//! into e₁) are 1.2–3.7 % off beam theory, which this test cannot tell from the coarse mesh.
+//! S6 is checked in `shell_s6_stress.rs`: exact on a constant strain and curvature state,
+//! and converging to beam theory on refinements of this strip (3.6 % on one triangle across,
+//! 0.95 % on four).
 
 use std::fmt::Write;
 
