@@ -37,7 +37,12 @@
 //! was index against index: matched mode by mode, its bending modes agree to 2.2 % and its
 //! torsion mode (deckspec's Saint-Venant 39.0 Hz, Vlasov's 37–46 Hz) has no counterpart in
 //! ccx below 198 Hz (`uprofile_bending_modes_agree_with_calculix_and_torsion_is_saint_venant`).
-//! boxprofile and simplebeampipe3 are not settled. The others are refused with a clear error, for these reasons:
+//! boxprofile and simplebeampipe3 are settled mode by mode against Timoshenko and
+//! Saint-Venant–Bredt closed forms, which deckspec meets within 1.5e-3 (6.7e-6 on the box's
+//! torsion); ccx's bricks are stiffer than any beam (first bending modes above
+//! Euler–Bernoulli's) and its box torsion is the one-brick warping bound J = 4I11I22/(I11 + I22)
+//! within 0.26 % (`boxprofile_and_simplebeampipe3_are_timoshenko_and_saint_venant`).
+//! The others are refused with a clear error, for these reasons:
 //! - cyclic symmetry: `*TIE, CYCLIC SYMMETRY` (fullseg, segdyn, segment, segmentbeam,
 //!   segmentface, segmentmass, segmentnum, segmentsuper, segmenttemp, segmenttet,
 //!   segmenttetsms, segststate, sens_freq_disp_cyc_explicit/implicit, and multistage,
@@ -291,4 +296,91 @@ fn uprofile_bending_modes_agree_with_calculix_and_torsion_is_saint_venant() {
         ),
         "{open:?}"
     );
+}
+
+/// deckspec's frequencies (Hz) of a reference deck's first `n` modes, with each mode's
+/// dominant rotational participation (0 = about x, 1 = y, 2 = z).
+fn beam_deck_modes(name: &str, n: usize) -> Vec<(f64, usize)> {
+    let model = read_inp(Path::new(&format!("{DIR}/{name}.inp"))).expect("read");
+    let opts = ModalOptions { eigen: EigenOptions { modes: n, ..EigenOptions::default() }, reference: None };
+    let a = analyse(&model, &opts).expect("modes");
+    (0..n)
+        .map(|i| {
+            let p = a.participation[i];
+            let k = (3..6).max_by(|&x, &y| p[x].abs().total_cmp(&p[y].abs())).unwrap_or(3) - 3;
+            (a.frequency_hz(i), k)
+        })
+        .collect()
+}
+
+/// boxprofile (B32R, 5 elements, a 1000 mm cantilever of a 70 × 50 mm BOX with 3 mm walls;
+/// E = 70000 MPa, ν = 0.3, ρ = 7.85e-9 t/mm³) and simplebeampipe3 (B32R, 10 elements, a
+/// 10 m cantilever of a PIPE r = 0.11, t = 0.01; E = 1e7, ν = 0.3, ρ = 7.8e-9), settled mode
+/// by mode against closed forms. References (`tests/data/oracles/timoshenko_cantilever.py`,
+/// an independent converged Timoshenko FE, and the Saint-Venant torsion closed form
+/// f = (1/4L)√(GJ/ρIp)):
+/// - box, bending along n2 (I11 = 274852 mm⁴, shear area of the webs 264 mm²): 33.2578,
+///   200.0974 Hz; along n1 (I22 = 467972 mm⁴, 384 mm²): 43.3231, 258.3135 Hz; torsion with
+///   Bredt's J = 4A_m²/Σs/t + Σst³/3 = 523957 mm⁴ and Ip = 742824 mm⁴: 388.8414 Hz.
+/// - pipe, bending (Cowper's κ = 0.5325): 14882.02, 92846.80, 258123.9 Hz, each twice.
+///
+/// deckspec (measured): box +4.1e-5, +4.1e-5 (first bending pair), +1.46e-3, +1.44e-3
+/// (second), torsion +6.7e-6; pipe +2.6e-6, +9.9e-5, +7.6e-4: the 5 and 10 quadratic
+/// elements' discretisation, stiff as a conforming element is, falling with the mode's
+/// wavelength. Bound: 1e-4 on the first bending modes and the torsion, 2e-3 on the others.
+///
+/// ccx expands B32R into C3D20R bricks, and they are not a beam: its first bending modes are
+/// above even Euler–Bernoulli's (box 33.934 against 33.497 Hz, +1.3 %, and 44.017 against
+/// 43.709, +0.7 %; pipe 15002.37 against 14893.26 Hz, +0.73 %), which no beam with shear and
+/// rotary inertia can be, so deckspec's −0.8 … −4.1 % on bending is the bricks' stiffness.
+/// The box's torsion mode, 445.912 Hz in ccx against Bredt's 388.84 (the −12.8 %), is what
+/// one quadratic brick across the section would give: its warping can only be w = k·x·y (a 20-node brick's
+/// odd–odd term), and minimising G∫[(∂w/∂x − y)² + (∂w/∂y + x)²] dA over k gives
+/// J = 4 I11 I22/(I11 + I22) = 692617 mm⁴, f = 447.07 Hz: ccx is within 0.26 % of that bound,
+/// 32 % stiffer in J than the thin-walled box's Bredt value, which is the right one for a
+/// closed thin-walled section (its warping restraint at the clamp adds only
+/// EΓ(π/2L)²/GJ = 5e-5 here, Γ = t a_m² b_m² (a_m − b_m)²/(24 (a_m + b_m)) = 4.35e6 mm⁶).
+#[test]
+fn boxprofile_and_simplebeampipe3_are_timoshenko_and_saint_venant() {
+    let check = |name: &str, n: usize, want: &[(f64, usize, f64)], ccx_ratio: &[f64]| {
+        let ours = beam_deck_modes(name, n);
+        let ccx = reference_hz(&std::fs::read_to_string(format!("{DIR}/{name}.dat.ref")).expect("dat.ref"));
+        for (i, (&(f, axis), &(r, want_axis, tol))) in ours.iter().zip(want).enumerate() {
+            let err = f / r - 1.0;
+            assert!(err.abs() <= tol, "{name} mode {}: {f} Hz vs {r} Hz ({err:.3e})", i + 1);
+            // a bending pair of the pipe may come in either order
+            if want_axis < 3 {
+                assert_eq!(axis, want_axis, "{name} mode {}: rotation about axis {axis}", i + 1);
+            }
+        }
+        // the ccx differences as measured (0.5 % of each), index by index
+        for (i, (&m, (&(f, _), &c))) in ccx_ratio.iter().zip(ours.iter().zip(&ccx)).enumerate() {
+            let r = f / c - 1.0;
+            assert!((r - m).abs() <= 0.005 * m.abs(), "{name} mode {} vs ccx: {r:.4e}", i + 1);
+        }
+    };
+    // boxprofile: modes about x (bending along y = n2), y (along x = n1), z (torsion)
+    check(
+        "boxprofile",
+        5,
+        &[
+            (33.2578, 0, 1e-4),
+            (43.3231, 1, 1e-4),
+            (200.0974, 0, 2e-3),
+            (258.3135, 1, 2e-3),
+            (388.8414, 2, 1e-4),
+        ],
+        &[-1.989e-2, -1.571e-2, -4.106e-2, -3.263e-2, -1.2797e-1],
+    );
+    // simplebeampipe3: three bending pairs (x and y alike)
+    let pipe = [14882.02, 14882.02, 92846.80, 92846.80, 258123.9, 258123.9];
+    let tol = [1e-4, 1e-4, 2e-3, 2e-3, 2e-3, 2e-3];
+    let want: Vec<(f64, usize, f64)> = pipe.iter().zip(tol).map(|(&f, t)| (f, 3, t)).collect();
+    check("simplebeampipe3", 6, &want, &[-8.01e-3, -8.01e-3, -9.72e-3, -9.72e-3, -1.249e-2, -1.249e-2]);
+    // the torsion bound of one brick across the box, against ccx's fifth frequency
+    let (i11, i22, ip) = (274852.0_f64, 467972.0_f64, 742824.0_f64);
+    let (g, rho, l) = (70000.0 / 2.6, 7.85e-9, 1000.0);
+    let one_brick = (g * 4.0 * i11 * i22 / (i11 + i22) / (rho * ip)).sqrt() / (4.0 * l);
+    let ccx = reference_hz(&std::fs::read_to_string(format!("{DIR}/boxprofile.dat.ref")).expect("dat.ref"));
+    assert!((ccx[4] / one_brick - 1.0).abs() <= 0.005, "ccx torsion {} vs one brick {one_brick}", ccx[4]);
 }
