@@ -452,7 +452,8 @@ fn truss_axial_force_takes_its_stiffness_share_and_has_no_other_component() {
 /// A 10 m cantilever along z of four B32 (or B32R) elements (nodes every 1.25 m, the middle
 /// node of element e at z = 2.5 e + 1.25), RECT 0.1 × 0.2 m with n1 = x, practically massless
 /// (ρ = 1e-3 kg/m³: 2e-4 kg, 2e-7 of the tip), and a 1000 kg tip mass: the model of
-/// tests/compute/beam3_outputs.rs, here through a project.
+/// tests/compute/beam3_outputs.rs, here through a project (a flat design spectrum, clamped
+/// beyond its 1e-4 s: the beam's own inertia gives a mode of microseconds).
 fn b32_project(kind: &str, output: &str) -> (tempfile::TempDir, PathBuf) {
     use std::fmt::Write;
     let mut inp = String::from("*NODE\n");
@@ -477,6 +478,7 @@ fn b32_project(kind: &str, output: &str) -> (tempfile::TempDir, PathBuf) {
     .expect("write spectrum");
     let toml = format!(
         "[model]\nfile = \"b32.inp\"\nmodes = 4\nbase = \"DECK\"\n\n[damping]\nconstant = 0.05\n\n\
+         [options]\ncoverage = \"clamp\"\n\n\
          [[case]]\nname = \"flat\"\ndesign_spectrum = \"sa.csv\"\n\n[[output]]\nname = \"s\"\n{output}\n"
     );
     std::fs::write(tmp.path().join("project.toml"), toml).expect("write project");
@@ -555,7 +557,7 @@ fn a_wrong_section_force_location_is_an_error_on_each_element_type() {
         assert_eq!(
             run_err(&dir),
             format!(
-                "project.toml:13:1: [[output]] \"s\": end = {shown}: an element end is 1 or 2; the middle node of a \
+                "project.toml:16:1: [[output]] \"s\": end = {shown}: an element end is 1 or 2; the middle node of a \
                  B32/B32R is end = \"mid\""
             )
         );
@@ -580,4 +582,44 @@ fn a_wrong_section_force_location_is_an_error_on_each_element_type() {
         run_err(&dir),
         "project.toml:14:1: [[output]] \"bar\": end = \"mid\": an element end is 1 or 2"
     );
+}
+
+#[test]
+fn imported_modes_give_the_middle_node_of_a_b32_as_the_solved_project() {
+    // The project solved, its modes exported (`--export-basis`: the 18 section forces of every
+    // B32, `element E mid N` …), and the same outputs asked of the file: equal to ~1e-12 (the
+    // file holds every double; ω = 2π f loses an ulp or two).
+    let out = "element = 2\nquantity = \"section_force\"\nend = \"mid\"";
+    let (_tmp, dir) = b32_project("B32", out);
+    // three modes (the tip mass's): the fourth, of the beam's own 2e-4 kg at 10 kHz, would put
+    // the first (0.52 Hz) below 1e-4 of the file's highest frequency, which the import takes
+    // for a rigid-body mode (modal::imported::RIGID_EIGENVALUE_FRACTION)
+    let toml = std::fs::read_to_string(dir.join("project.toml")).expect("read");
+    std::fs::write(dir.join("project.toml"), toml.replace("modes = 4", "modes = 3")).expect("write");
+    let native = run(&dir);
+    let basis = dir.join("basis.json");
+    deckspec::input::modal::export_basis(
+        &native.artefacts.model,
+        native.artefacts.modes.solved().expect("solved modes"),
+        &dir.join("b32.inp"),
+        &deckspec::input::modal::NodeSelection::None,
+        &basis,
+    )
+    .expect("export");
+    let text = std::fs::read_to_string(dir.join("project.toml")).expect("read");
+    let text = text.replace("file = \"b32.inp\"\nmodes = 3\nbase = \"DECK\"\n", "basis = \"basis.json\"\n");
+    std::fs::write(dir.join("project.toml"), text).expect("write");
+    let imported = run(&dir);
+    assert_eq!(imported.model.modes_source, deckspec::project::result::ModesSource::Imported);
+    assert_eq!(imported.modes.len(), 3);
+    let names: Vec<&str> = imported.cases[0].outputs.iter().map(|o| o.name.as_str()).collect();
+    assert_eq!(names, ["s mid N", "s mid Vy", "s mid Vz", "s mid T", "s mid My", "s mid Mz"]);
+    let (_, mz, _) = rsm(&native, "s mid Mz");
+    assert!(mz > 0.0);
+    for name in names {
+        let (a, b) = (rsm(&native, name), rsm(&imported, name));
+        for (x, y) in [(a.0, b.0), (a.1, b.1), (a.2, b.2)] {
+            assert!((x - y).abs() <= 1e-12 * mz, "{name}: {x} vs {y}");
+        }
+    }
 }

@@ -389,7 +389,8 @@ pub fn basis_document(
 /// (`node N ux reaction`) and their totals about the reference point (`base Fx` … `base Mz`,
 /// which a project's `base_force` takes when the file has them: the same numbers as a solved
 /// project's, where −ω²Γ agrees only to the eigen residual), the section forces of every beam
-/// and truss and the stresses of every shell, as `crate::outputs` names them.
+/// (a B32/B32R's at its ends and middle node) and truss and the stresses of every S4, S4R, S3
+/// shell, as `crate::outputs` names them.
 pub fn exported_outputs(
     model: &Model,
     analysis: &ModalAnalysis,
@@ -398,7 +399,11 @@ pub fn exported_outputs(
     let mut out: Vec<OutputCoefficients> = crate::outputs::reactions(model, analysis)?;
     for (e, el) in model.elements.iter().enumerate() {
         match el.kind {
-            ElementType::B31 | ElementType::B33 | ElementType::T3D2 => {
+            ElementType::B31
+            | ElementType::B33
+            | ElementType::B32
+            | ElementType::B32R
+            | ElementType::T3D2 => {
                 out.extend(crate::outputs::element_forces(model, analysis, e)?);
             }
             ElementType::S4 | ElementType::S4R | ElementType::S3 => {
