@@ -19,6 +19,8 @@ use deckspec::project::{Cancel, Live, LiveEvent, LiveOptions, Pipeline, RunStop,
 const DEBOUNCE: Duration = Duration::from_millis(150);
 const WAIT: Duration = Duration::from_secs(20);
 const QUIET: Duration = Duration::from_millis(600);
+/// The burst test's debounce: 50 saves take ~0.1 s; 2 s leaves room for a stalled thread.
+const BURST_DEBOUNCE: Duration = Duration::from_secs(2);
 const DAMPING: &str = "rayleigh = { fit = [[1.0, 0.02], [20.0, 0.02]] }";
 
 /// A copy of the tutorial project in a temporary folder.
@@ -205,7 +207,11 @@ fn a_project_folder_deleted_and_restored_is_watched_again() {
 #[test]
 fn burst_of_fifty_saves_is_one_recompute_equal_to_a_cold_run() {
     let (_tmp, dir) = tutorial_first_case();
-    let (_live, rx) = start(&dir, opts());
+    // A debounce far longer than the burst: "one recompute" holds only if no two saves are
+    // further apart than the debounce, and on a loaded 2-core CI host a thread can stall for
+    // longer than the 150 ms the other tests use (seen once: 5 recomputes instead of 1).
+    let (_live, rx) =
+        start(&dir, LiveOptions { disk_cache: false, ..LiveOptions::with_debounce(BURST_DEBOUNCE) });
     let first = next_done(&rx);
     let base = project_text(&dir);
     // 50 saves, a few ms apart (well inside the debounce interval), alternating atomic
