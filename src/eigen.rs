@@ -511,8 +511,21 @@ fn no_mode_missed(
 /// A K that is not positive definite (a mechanism, an unsupported model) is
 /// [`EigenError::NotPositiveDefinite`] with σ = 0.
 pub fn solve_linear(sys: &SystemMatrices, rhs: &mut faer::Mat<f64>) -> Result<(), EigenError> {
-    let symbolic = Symbolic::new(sys)?;
-    let mut factor = factor::Factor::new(sys, &symbolic, 0.0)?;
+    solve_linear_with(sys, &Symbolic::new(sys)?, rhs)
+}
+
+/// [`solve_linear`] on a symbolic analysis made earlier, which must serve `sys`
+/// ([`Symbolic::serves`]; one of another pattern is refused, never used): the prestressed
+/// modes share one analysis between the static solve and the eigen solve.
+pub fn solve_linear_with(
+    sys: &SystemMatrices,
+    symbolic: &Symbolic,
+    rhs: &mut faer::Mat<f64>,
+) -> Result<(), EigenError> {
+    if !symbolic.serves(sys) {
+        return Err(EigenError::Faer("the symbolic analysis given is of another sparsity pattern".into()));
+    }
+    let mut factor = factor::Factor::new(sys, symbolic, 0.0)?;
     factor.solve_in_place(rhs.as_mut())
 }
 

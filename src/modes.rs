@@ -59,6 +59,9 @@ pub struct ModalAnalysis {
     pub reference: [f64; 3],
     pub warnings: Vec<Diagnostic>,
     pub timing: Timing,
+    /// The static state the modes are taken about (issue #19): `Some` for the prestressed
+    /// modes of a load case ([`analyse_prestressed`], a project's `[model] preload`).
+    pub static_state: Option<crate::statics::StaticState>,
 }
 
 pub use crate::modal::MASS_FRACTION_WARNING;
@@ -149,8 +152,17 @@ impl ModalAnalysis {
         let gamma = modes.phi.transpose() * &mr;
         let participation: Vec<[f64; 6]> =
             (0..modes.len()).map(|j| std::array::from_fn(|k| gamma[(j, k)])).collect();
-        let analysis =
-            Self { topology, system, modes, participation, total_mass, reference, warnings, timing };
+        let analysis = Self {
+            topology,
+            system,
+            modes,
+            participation,
+            total_mass,
+            reference,
+            warnings,
+            timing,
+            static_state: None,
+        };
         analysis.check_effective_mass()
     }
 
@@ -339,7 +351,7 @@ pub fn analyse_with_progress(
         .map(|e| crate::element::element_matrices_in(model, e, size))
         .collect::<Result<Vec<_>, _>>()?;
     let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
-    modes_of(model, &elems, opts, timing, say)
+    modes_of(model, &elems, opts, timing, say, None)
 }
 
 /// `opts` with the model's `*FREQUENCY` band (or its window's) unless `opts` gives one.
@@ -354,6 +366,15 @@ fn with_model_band(model: &Model, opts: &ModalOptions) -> ModalOptions {
     opts
 }
 
+/// The prestressed system's part in [`modes_of`]: the static solve's symbolic analysis,
+/// used where it serves the assembled K + K_σ and M, and whether the solve proved K + K_σ
+/// positive definite ([`crate::statics::proves_definite`]; `unproven` is set to the
+/// contrary once the solve has run).
+struct Shared<'a> {
+    symbolic: Option<&'a eigen::Symbolic>,
+    unproven: &'a std::cell::Cell<bool>,
+}
+
 /// The modes of the element matrices `elems`, the model's and the elements' warnings ahead
 /// of the analysis' own.
 fn modes_of(
@@ -362,12 +383,18 @@ fn modes_of(
     opts: &ModalOptions,
     timing: Timing,
     say: &dyn Fn(&str),
+    shared: Option<&Shared<'_>>,
 ) -> Result<ModalAnalysis, AnalysisError> {
     say("assembling K and M");
     let lines = eigen_lines(say);
     let mut analysis = ModalAnalysis::from_elements_with(model, elems, opts, timing, |system| {
         say(&format!("solving {} modes of {} free DOFs", opts.eigen.modes, system.n()));
-        eigen::solve_with_progress(system, &opts.eigen, None, &lines)
+        let symbolic = shared.and_then(|s| s.symbolic).filter(|s| s.serves(system));
+        let solved = eigen::solve_with_progress(system, &opts.eigen, symbolic, &lines);
+        if let Some(s) = shared {
+            s.unproven.set(s.unproven.get() && !crate::statics::proves_definite(&solved, &opts.eigen));
+        }
+        solved
     })?;
     let mut warnings = model.warnings.clone();
     warnings.extend((0..model.elements.len()).flat_map(|e| crate::element::element_warnings(model, e)));
@@ -401,10 +428,23 @@ pub fn analyse_prestressed_with_progress(
     let opts = &with_model_band(model, opts);
     say(&format!("static state of load case `{}` and the stress stiffness", case.name));
     let t0 = Instant::now();
-    let (state, elems) = crate::statics::prestress(model, case, model.size())?;
+    let pre = crate::statics::prestress_unchecked(model, case, model.size())?;
     let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
-    let held = crate::statics::held_by_tension(model, &state);
-    let mut analysis = modes_of(&held, &elems, opts, timing, say)?;
+    let held = crate::statics::held_by_tension(model, &pre.state);
+    // The stability check of `crate::statics::prestress`, made after the solve and only where
+    // the solve did not prove K + K_σ positive definite (also where it did not run: an error
+    // before it keeps the check's precedence); a state beyond buckling is refused whatever
+    // the solve gave.
+    let unproven = std::cell::Cell::new(pre.has_stress());
+    let shared = Shared { symbolic: pre.symbolic.as_ref(), unproven: &unproven };
+    let solved = modes_of(&held, &pre.elems, opts, timing, say, Some(&shared));
+    if unproven.get() {
+        say("stability check of K + K_σ (LDLᵀ inertia)");
+        pre.check_stability(model)?;
+    }
+    let mut analysis = solved?;
+    let state = pre.state;
+    analysis.static_state = Some(state.clone());
     if let Some(w) = large_static_displacement(model, &state) {
         analysis.warnings.push(w);
     }

@@ -25,8 +25,10 @@
 //! COMPRESSION`) must end with a total tension T > 0; one that does not is an error naming it
 //! and its force.
 //!
-//! **Stability.** K + K_σ must be positive definite on the free DOFs of the modal system
-//! (an LDLᵀ inertia count): when it is not, the run stops with the lowest buckling factor
+//! **Stability.** K + K_σ must be positive definite on the free DOFs of the modal system:
+//! the eigen solve of K + K_σ with M proves it where it can ([`proves_definite`], its Sturm
+//! count), else an LDLᵀ inertia count of K + K_σ decides ([`Prestress::check_stability`]).
+//! When it is not, the run stops with the lowest buckling factor
 //! estimate λ_cr, the load factor at which K₀ + λ K_σ first becomes singular (bisection on
 //! the inertia; the set of λ where it is positive definite is an interval, the positive
 //! definite matrices being convex), λ_cr < 1.
@@ -85,6 +87,47 @@ pub struct StaticState {
     pub element_stress: Vec<ElementStress>,
 }
 
+/// The static state of a prestressed run in a few numbers (issue #19): what `deckspec modes`
+/// prints, `deckspec run --format json` reports as `model.static_state` and the workbench's
+/// Model screen shows.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct StaticSummary {
+    /// The load case's name.
+    pub load_case: String,
+    /// The largest translation |u| (m) of any node, and that node's id.
+    pub max_displacement_m: f64,
+    pub max_displacement_node: Option<u64>,
+    /// The sums of the reaction forces (N) over the supported DOFs, global x y z: minus the
+    /// sum of the applied loads (gravity included) at equilibrium.
+    pub reaction_force_sum_n: [f64; 3],
+}
+
+impl StaticState {
+    /// The summary of this state of `model` (the first node of the largest |u| when several
+    /// share it; no node when nothing moves).
+    pub fn summary(&self, model: &Model) -> StaticSummary {
+        let mut max = (0.0_f64, None);
+        for (node, u) in self.displacements.iter().enumerate() {
+            let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+            if norm > max.0 {
+                max = (norm, Some(model.nodes[node].id.0));
+            }
+        }
+        let mut sum = [0.0; 3];
+        for r in &self.reactions {
+            if r.dof.index() < 3 {
+                sum[r.dof.index()] += r.value;
+            }
+        }
+        StaticSummary {
+            load_case: self.case.clone(),
+            max_displacement_m: max.0,
+            max_displacement_node: max.1,
+            reaction_force_sum_n: sum,
+        }
+    }
+}
+
 /// Element matrices as [`crate::modes::analyse`] uses them, but with cables not required to
 /// carry an initial tension (their tension may come from the static state).
 fn initial_elements(model: &Model, size: f64) -> Result<Vec<ElementMatrices>, ModelError> {
@@ -131,15 +174,19 @@ fn gravity_vector(
 /// [`Model::size`].
 pub fn solve_static(model: &Model, case: &LoadCase, size: f64) -> Result<StaticState, StaticsError> {
     let initial = initial_elements(model, size)?;
-    solve_static_with(model, case, size, &initial)
+    Ok(solve_static_with(model, case, size, &initial)?.0)
 }
 
+/// [`solve_static`] on the element matrices `initial` ([`initial_elements`]), with the
+/// symbolic analysis its Cholesky used: that of the static system's DOF numbering and of the
+/// union of the nonzeros of K, of the trusses' lateral stand-in stiffness and of M, which the
+/// prestressed system of the same numbering can share ([`eigen::Symbolic::serves`] decides).
 fn solve_static_with(
     model: &Model,
     case: &LoadCase,
     size: f64,
     initial: &[ElementMatrices],
-) -> Result<StaticState, StaticsError> {
+) -> Result<(StaticState, Symbolic), StaticsError> {
     let nn = model.nodes.len();
     // pressures as their consistent nodal forces, with the nodal loads
     let mut nodal = case.nodal.clone();
@@ -332,7 +379,16 @@ fn solve_static_with(
     for (i, v) in f.iter().enumerate() {
         rhs[(i, 0)] = *v;
     }
-    match eigen::solve_linear(&sys, &mut rhs) {
+    // The symbolic analysis of the pattern's values (the trusses' lateral stand-in included,
+    // which K_σ fills), so that the eigen solve of K + K_σ can reuse it; where the stand-in
+    // leaves no trace it is the analysis of K itself.
+    let symbolic = if model.elements.iter().any(|el| el.kind == crate::model::ElementType::T3D2) {
+        Symbolic::new(&topology.assemble_values(&pattern)?)?
+    } else {
+        Symbolic::new(&sys)?
+    };
+    let symbolic = if symbolic.serves(&sys) { symbolic } else { Symbolic::new(&sys)? };
+    match eigen::solve_linear_with(&sys, &symbolic, &mut rhs) {
         Ok(()) => {}
         Err(EigenError::NotPositiveDefinite { .. }) => {
             return Err(StaticsError::Singular { case: case.name.clone() });
@@ -392,7 +448,10 @@ fn solve_static_with(
     let element_stress = (0..model.elements.len())
         .map(|e| element::static_stress(model, e, &element_dofs(model, e, &u), size))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(StaticState { case: case.name.clone(), key: case.key(), displacements: u, reactions, element_stress })
+    Ok((
+        StaticState { case: case.name.clone(), key: case.key(), displacements: u, reactions, element_stress },
+        symbolic,
+    ))
 }
 
 /// The static state of `case` and the element matrices of the prestressed system (K_e +
@@ -403,8 +462,75 @@ pub fn prestress(
     case: &LoadCase,
     size: f64,
 ) -> Result<(StaticState, Vec<ElementMatrices>), StaticsError> {
+    let p = prestress_unchecked(model, case, size)?;
+    p.check_stability(model)?;
+    Ok((p.state, p.elems))
+}
+
+/// The prestressed system before its stability check: what [`prestress`] computes, with the
+/// parts that the eigen solve can share and that the check needs. The modal analysis
+/// (`crate::modes::analyse_prestressed`) solves the modes of `elems` first, with
+/// [`Self::symbolic`], and makes the explicit check ([`Self::check_stability`]) only where
+/// the solve does not prove K + K_σ positive definite ([`proves_definite`]).
+pub struct Prestress {
+    pub state: StaticState,
+    /// K_e + K_σ,e with M_e per element.
+    pub elems: Vec<ElementMatrices>,
+    /// The symbolic analysis of the static solve ([`solve_static_with`]): the eigen solve of
+    /// `elems` reuses it (takes it) where it serves their assembled matrices.
+    pub symbolic: Option<Symbolic>,
+    initial: Vec<ElementMatrices>,
+    geometric: Vec<nalgebra::DMatrix<f64>>,
+}
+
+impl Prestress {
+    /// Whether the static state (with the initial stress) stiffens or softens anything: K_σ
+    /// is not zero. Without it there is nothing to check.
+    pub fn has_stress(&self) -> bool {
+        self.geometric.iter().any(|g| g.iter().any(|v| *v != 0.0))
+    }
+
+    /// Refuses a K₀ + K_σ that is not positive definite, with the lowest buckling factor
+    /// estimate (see the module docs): its own DOF numbering (that of `model` and
+    /// [`Self::elems`], as the modal analysis numbers them), assembly, symbolic analysis and
+    /// LDLᵀ inertia counts. Where the model's own checks fail (a mechanism), the modal
+    /// analysis reports them: this check then passes.
+    pub fn check_stability(&self, model: &Model) -> Result<(), StaticsError> {
+        if !self.has_stress() {
+            return Ok(());
+        }
+        let Ok((topology, _)) = Topology::new(model, &self.elems) else { return Ok(()) };
+        check_stability(&self.state.case, &topology, &self.initial, &self.geometric)
+    }
+}
+
+/// Whether a solve of the modes of K + K_σ with M proves K + K_σ positive definite, so that
+/// [`Prestress::check_stability`] need not factorise it again. It does when the sparse solve
+/// (its factor has an ordering) returned its pairs from the lowest (no band left any below
+/// them out), the lowest positive and not zero to the solve's accuracy
+/// ([`crate::eigen::ModeSet::rigid`]), and its Sturm check was made: then the LDLᵀ count of
+/// K − τM, τ just above the highest λ returned, is at most the number returned, all of which
+/// lie in (0, τ), so that no eigenvalue of (K + K_σ, M) is ≤ 0 and, by Sylvester's law of
+/// inertia (the count at τ = 0 is at most that at τ), K + K_σ has no negative pivot. A
+/// negative stiffness on massless DOFs shows too: K − τM is then indefinite for every τ, and
+/// the count at τ exceeds the modes returned (a missed-modes error). A dense solve, a band
+/// from above the lowest mode, a Sturm check switched off or broken down, a zero or negative
+/// lowest λ and any solver error prove nothing: the explicit check decides.
+pub fn proves_definite(solved: &Result<eigen::ModeSet, EigenError>, opts: &eigen::EigenOptions) -> bool {
+    let Ok(m) = solved else { return false };
+    opts.sturm_check
+        && m.stats.ordering.is_some()
+        && m.stats.band.is_none_or(|b| b.below == 0)
+        && m.rigid == 0
+        && m.lambda.first().is_some_and(|&l| l > 0.0)
+        // the notes of a Sturm check not made ("could not be made", "was switched off")
+        && !m.notes.iter().any(|n| n.starts_with("the Sturm check of missed modes"))
+}
+
+/// [`prestress`] without the stability check (see [`Prestress`]).
+pub fn prestress_unchecked(model: &Model, case: &LoadCase, size: f64) -> Result<Prestress, StaticsError> {
     let initial = initial_elements(model, size)?;
-    let state = solve_static_with(model, case, size, &initial)?;
+    let (state, symbolic) = solve_static_with(model, case, size, &initial)?;
     let mut geometric = Vec::with_capacity(initial.len());
     for (e, s) in state.element_stress.iter().enumerate() {
         if element::is_cable(model, e) {
@@ -435,8 +561,7 @@ pub fn prestress(
         .zip(&geometric)
         .map(|(em, kg)| ElementMatrices { k: &em.k + kg, m: em.m.clone() })
         .collect();
-    check_stability(model, &case.name, &initial, &geometric, &elems)?;
-    Ok((state, elems))
+    Ok(Prestress { state, elems, symbolic: Some(symbolic), initial, geometric })
 }
 
 /// `model` with every truss (T3D2) that the static state `state` tensions and that carries
@@ -460,20 +585,14 @@ pub fn held_by_tension(model: &Model, state: &StaticState) -> Model {
     marked
 }
 
-/// Refuses a K₀ + K_σ that is not positive definite, with the lowest buckling factor
-/// estimate (see the module docs). Where the model's own checks fail (a mechanism), the
-/// modal analysis reports them: this check then passes the elements on.
+/// Refuses a K₀ + K_σ that is not positive definite on `topology`, with the lowest buckling
+/// factor estimate (see the module docs).
 fn check_stability(
-    model: &Model,
     case: &str,
+    topology: &Topology,
     initial: &[ElementMatrices],
     geometric: &[nalgebra::DMatrix<f64>],
-    elems: &[ElementMatrices],
 ) -> Result<(), StaticsError> {
-    if geometric.iter().all(|g| g.iter().all(|v| *v == 0.0)) {
-        return Ok(());
-    }
-    let Ok((topology, _)) = Topology::new(model, elems) else { return Ok(()) };
     let sys0 = topology.assemble_values(initial)?;
     let kg: Vec<ElementMatrices> = geometric
         .iter()

@@ -48,42 +48,9 @@ pub struct ModesArgs {
     pub nodes: deckspec::input::modal::NodeSelection,
 }
 
-/// The static state of a prestressed run (issue #19), as the table and the JSON report it.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct StaticSummary {
-    /// The load case's name.
-    pub load_case: String,
-    /// The largest translation |u| (m) of any node, and that node's id.
-    pub max_displacement_m: f64,
-    pub max_displacement_node: Option<u64>,
-    /// The sums of the reaction forces (N) over the supported DOFs, global x y z: minus the
-    /// sum of the applied loads (gravity included) at equilibrium.
-    pub reaction_force_sum_n: [f64; 3],
-}
-
-impl StaticSummary {
-    fn new(model: &deckspec::model::Model, state: &deckspec::statics::StaticState) -> Self {
-        let mut max = (0.0_f64, None);
-        for (node, u) in state.displacements.iter().enumerate() {
-            let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-            if norm > max.0 {
-                max = (norm, Some(model.nodes[node].id.0));
-            }
-        }
-        let mut sum = [0.0; 3];
-        for r in &state.reactions {
-            if r.dof.index() < 3 {
-                sum[r.dof.index()] += r.value;
-            }
-        }
-        Self {
-            load_case: state.case.clone(),
-            max_displacement_m: max.0,
-            max_displacement_node: max.1,
-            reaction_force_sum_n: sum,
-        }
-    }
-}
+/// The static state of a prestressed run (issue #19), as the table and the JSON report it
+/// (the library's, which `deckspec run` reports too).
+pub use deckspec::statics::StaticSummary;
 
 /// Reads the model and solves its modes (about the static state of its preload when it has
 /// one); also returns the mesh quality of its shells and the static state's summary.
@@ -111,7 +78,7 @@ pub fn analyse(
     let (analysis, summary) = match &model.preload {
         Some(case) => {
             let (a, state) = deckspec::modes::analyse_prestressed_with_progress(&model, case, &opts, &say)?;
-            (a, Some(StaticSummary::new(&model, &state)))
+            (a, Some(state.summary(&model)))
         }
         None => (deckspec::modes::analyse_with_progress(&model, &opts, &say)?, None),
     };

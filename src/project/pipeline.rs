@@ -546,6 +546,7 @@ impl Pipeline {
                 reference_point_m: basis.reference_point,
                 total_mass_kg: basis.total_mass[0].max(basis.total_mass[1]).max(basis.total_mass[2]),
                 modes_from: imported.as_ref().map(|f| f.from.clone()),
+                static_state: modes.solved().and_then(|a| a.static_state.as_ref()).map(|s| s.summary(&model)),
             },
             modes: ModeReport::table(&basis, &xi),
             cases: results,

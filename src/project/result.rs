@@ -67,6 +67,11 @@ pub struct ModelSummary {
     /// Imported modes: the file, its format, code and date, the participation factors' source.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub modes_from: Option<super::imported::ModesFrom>,
+    /// The static state of `[model] preload` (or of the deck's own preload step) that the
+    /// modes are taken about: load case, largest displacement and its node, the reactions'
+    /// force sum (issue #19). Omitted without a preload.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub static_state: Option<crate::statics::StaticSummary>,
 }
 
 /// The whole result of a run (`deckspec run --format json`).

@@ -60,6 +60,8 @@ pub struct ModelView {
     pub wire: Wireframe,
     /// Where imported modes came from (`[model] basis`); `None` for modes deckspec solved.
     pub modes_from: Option<crate::project::imported::ModesFrom>,
+    /// The static state the modes are taken about (a preload); `None` without one.
+    pub static_state: Option<crate::statics::StaticSummary>,
 }
 
 /// One row of the Modes table.

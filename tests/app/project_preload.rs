@@ -206,6 +206,30 @@ fn the_tutorial_mast_under_its_own_weight_as_the_library_computes_it() {
     // 12 m of PIPE r = 0.2 m, t = 0.01 m of ρ = 7850 kg/m³, and the 500 kg lamp
     let mass = 7850.0 * PI * (0.2_f64.powi(2) - 0.19_f64.powi(2)) * 12.0 + 500.0;
     assert!((rz / (mass * G) - 1.0).abs() < 1e-9, "R_z {rz} N, m g {} N", mass * G);
+
+    // The run reports that static state (issue #19 item 1): `model.static_state` of its JSON,
+    // the library's summary of it (to the same 1e-9 of rounding as the frequencies).
+    let s = r.model.static_state.as_ref().expect("the run reports its static state");
+    let lib = state.summary(&model);
+    assert_eq!(
+        (s.load_case.as_str(), s.max_displacement_node),
+        ("[model] preload", lib.max_displacement_node)
+    );
+    assert!((s.max_displacement_m / lib.max_displacement_m - 1.0).abs() < 1e-9, "{s:?} vs {lib:?}");
+    assert!((s.reaction_force_sum_n[2] / (mass * G) - 1.0).abs() < 1e-9, "{s:?}");
+    // the horizontal sums are zero to rounding (1e-9 of the weight)
+    assert!(s.reaction_force_sum_n[..2].iter().all(|v| v.abs() < 1e-9 * mass * G), "{s:?}");
+    let json = serde_json::to_value(&r).expect("json");
+    let reported = &json["model"]["static_state"];
+    assert_eq!(reported["load_case"], "[model] preload");
+    assert_eq!(reported["max_displacement_node"], serde_json::json!(lib.max_displacement_node));
+    assert_eq!(reported["reaction_force_sum_n"][2], serde_json::json!(s.reaction_force_sum_n[2]));
+    // without a preload the field is left out (the sample projects' JSON is unchanged)
+    let (_plain, plain_dir) = tutorial_copy();
+    let plain = Pipeline::new().run(&load(&plain_dir).unwrap(), None).unwrap();
+    assert!(plain.model.static_state.is_none());
+    let plain = serde_json::to_value(&plain).expect("json");
+    assert!(plain["model"].get("static_state").is_none(), "{}", plain["model"]);
 }
 
 #[test]

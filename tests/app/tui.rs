@@ -1040,3 +1040,40 @@ fn model_screen_draws_imported_mode_shapes() {
         assert_ne!(text(&render(&app, 160, 48)), moving, "{name}: the shape moves with the phase");
     }
 }
+
+/// The Model screen of a project with `[model] preload` (issue #19 item 1): the static state
+/// the modes are taken about (its load case, the largest displacement and its node, the
+/// reactions' force sum); the tutorial mast under its own weight.
+#[test]
+fn the_model_screen_shows_the_static_state_of_a_preload() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("projects/tutorial-mast");
+    for f in ["project.toml", "mast.inp"] {
+        std::fs::copy(src.join(f), tmp.path().join(f)).expect("copy the tutorial");
+    }
+    let toml = tmp.path().join("project.toml");
+    let text_in = std::fs::read_to_string(&toml).expect("read the copy");
+    assert!(text_in.contains("mass = \"consistent\""));
+    let text_in = text_in.replacen(
+        "mass = \"consistent\"",
+        "mass = \"consistent\"\npreload = { gravity = [0, 0, -9.80665] }",
+        1,
+    );
+    std::fs::write(&toml, text_in).expect("add the preload");
+    let project = load(tmp.path()).expect("tutorial loads");
+    let mut p = Pipeline::new();
+    p.disk_cache = false;
+    let result = p.run(&project, None).expect("tutorial runs");
+    let mut snap = ProjectSnapshot::from_run(&project, result);
+    snap.project = "projects/tutorial-mast".into();
+    snap.model.file = "projects/tutorial-mast/mast.inp".into();
+    snap.timings = Default::default();
+    let state = snap.model.static_state.clone().expect("the snapshot has the static state");
+    let mut app = app_with(ColorMode::Sixteen, Arc::new(snap));
+    app.screen = Screen::Model;
+    let t = text(&render(&app, 160, 48));
+    assert!(t.contains("preload    [model] preload"), "{t}");
+    let node = state.max_displacement_node.expect("the mast moves");
+    assert!(t.contains(&format!("node {node}")), "{t}");
+    insta::assert_snapshot!("model_preload_160x48", t);
+}

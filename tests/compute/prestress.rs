@@ -746,3 +746,56 @@ fn an_untensioned_cable_is_read_and_refused_where_its_tension_is_known() {
          N (initial 0.000000e0 N, static -9.806650e3 N); a cable needs T > 0"
     );
 }
+
+/// The modes' own solve of K + K_σ decides the stability check where it can
+/// (`statics::proves_definite`): a 60-element column (360 free DOFs, the sparse path above
+/// the dense solver's 240) at 0.5 P_cr, proven by the solve's Sturm check and with the
+/// closed-form frequency; at 1.25 P_cr (the Cholesky of K + K_σ − σM fails) and at 1.0005 P_cr
+/// (λ₁ = −4e-4 λ₁,unloaded, above the shift: the Cholesky succeeds and the solve returns a
+/// negative eigenvalue) refused by the explicit check with its exact message.
+#[test]
+fn on_the_sparse_path_the_eigen_solve_proves_stability_and_an_unstable_state_is_still_refused() {
+    use deckspec::assembly::Topology;
+    use deckspec::statics::{prestress_unchecked, proves_definite};
+    let l = 5.0;
+    let (pcr, f0) = (euler_load(l), euler_f0(l));
+    let model = column("B33", 60, l);
+    let top = model.nodes.len() - 1;
+    let at = |ratio: f64| LoadCase::new("column").with_nodal(top, Dof::Uz, -ratio * pcr);
+    // the solve as the modal analysis makes it, on the prestressed system of `ratio`
+    let solve = |ratio: f64, sturm: bool| {
+        let p = prestress_unchecked(&model, &at(ratio), model.size()).expect("static state");
+        let (topology, _) = Topology::new(&model, &p.elems).expect("topology");
+        let sys = topology.assemble_values(&p.elems).expect("assembly");
+        assert!(sys.n() > opts(2).eigen.dense_limit, "{} DOFs: the sparse path", sys.n());
+        let mut o = opts(2).eigen;
+        o.sturm_check = sturm;
+        let solved = deckspec::eigen::solve_with(&sys, &o, p.symbolic.as_ref());
+        (proves_definite(&solved, &o), solved)
+    };
+    let (proven, solved) = solve(0.5, true);
+    assert!(proven, "{:?}", solved.map(|m| m.lambda));
+    // a Sturm check switched off proves nothing
+    assert!(!solve(0.5, false).0);
+    // the closed form as in the 20-element test (h⁴ convergence: closer still), bound 0.5 %
+    let (modal, _) = analyse_prestressed(&model, &at(0.5), &opts(2)).expect("prestressed modes");
+    let dev = (modal.frequency_hz(0).powi(2) - 0.5 * f0 * f0) / (0.5 * f0 * f0);
+    assert!(dev.abs() < 5e-3, "f² off by {dev:e}");
+
+    let (proven, solved) = solve(1.0005, true);
+    assert!(!proven);
+    if let Ok(m) = &solved {
+        assert!(m.lambda[0] < 0.0, "λ₁ = {}", m.lambda[0]);
+    }
+    for (ratio, factor) in [(1.25, "0.8000"), (1.0005, "0.9995")] {
+        let err = analyse_prestressed(&model, &at(ratio), &opts(2)).expect_err("must be refused").to_string();
+        assert_eq!(
+            err,
+            format!(
+                "load case `column`: K + K_σ is not positive definite, the preload is beyond a buckling load: \
+                 lowest buckling factor estimate {factor} (the loads times {factor} make K + K_σ singular); \
+                 no modes are computed about an unstable state"
+            )
+        );
+    }
+}

@@ -51,28 +51,27 @@ pub(super) fn all_element_matrices(
     Ok(solved_system(model)?.0)
 }
 
+/// Element matrices, the model the modal analysis takes them with and the static state of
+/// its preload (if any).
+type SolvedSystem<'a> =
+    (Vec<crate::element::ElementMatrices>, std::borrow::Cow<'a, Model>, Option<crate::statics::StaticState>);
+
 /// [`all_element_matrices`] and the model the modal analysis takes them with: `model`
 /// itself, or with a preload [`crate::statics::held_by_tension`] (its tensioned trusses hold
 /// their nodes for the rigid-body decision).
-fn solved_system(
-    model: &Model,
-) -> Result<(Vec<crate::element::ElementMatrices>, std::borrow::Cow<'_, Model>), ProjectError> {
+fn solved_system(model: &Model) -> Result<SolvedSystem<'_>, ProjectError> {
     use rayon::prelude::*;
     let size = model.size();
     if let Some(case) = &model.preload {
-        return match crate::statics::prestress(model, case, size) {
-            Ok((state, elems)) => {
-                Ok((elems, std::borrow::Cow::Owned(crate::statics::held_by_tension(model, &state))))
-            }
-            Err(crate::statics::StaticsError::Model(e)) => Err(e.into()),
-            Err(e) => Err(ProjectError::analysis(e)),
-        };
+        let (state, elems) = crate::statics::prestress(model, case, size).map_err(statics_error)?;
+        let held = crate::statics::held_by_tension(model, &state);
+        return Ok((elems, std::borrow::Cow::Owned(held), Some(state)));
     }
     (0..model.elements.len())
         .into_par_iter()
         .map(|e| crate::element::element_matrices_in(model, e, size))
         .collect::<Result<Vec<_>, _>>()
-        .map(|elems| (elems, std::borrow::Cow::Borrowed(model)))
+        .map(|elems| (elems, std::borrow::Cow::Borrowed(model), None))
         .map_err(ProjectError::from)
 }
 
@@ -90,33 +89,78 @@ pub fn modes_stage(
     say: &dyn Fn(&str),
 ) -> Result<ModalAnalysis, ProjectError> {
     use crate::eigen;
-    let model = with_mass(project, model)?;
-    let opts = modal_options(project, &model);
+    let with = with_mass(project, model)?;
+    let opts = modal_options(project, &with);
     let t0 = Instant::now();
-    let (elems, model) = solved_system(&model)?;
+    // With a preload: the prestressed system unchecked, its stability check after the solve
+    // where the solve does not prove K + K_σ positive definite (as `crate::modes::analyse`
+    // does; `crate::statics::proves_definite`), and its static solve's symbolic analysis
+    // kept for the eigen solve where the pipeline's own does not serve.
+    let mut pre = match &with.preload {
+        Some(case) => {
+            Some(crate::statics::prestress_unchecked(&with, case, with.size()).map_err(statics_error)?)
+        }
+        None => None,
+    };
+    let mut shared = pre.as_mut().and_then(|p| p.symbolic.take());
+    let unproven = std::cell::Cell::new(pre.as_ref().is_some_and(crate::statics::Prestress::has_stress));
+    let plain;
+    let held;
+    let (elems, model) = if let Some(p) = &pre {
+        held = crate::statics::held_by_tension(&with, &p.state);
+        (&p.elems[..], &held)
+    } else {
+        plain = solved_system(&with)?.0;
+        (&plain[..], &with)
+    };
     let timing = Timing { elements: t0.elapsed().as_secs_f64(), ..Timing::default() };
     let solve = |system: &crate::assembly::SystemMatrices| {
         counters.assembly += 1;
-        if !eigen::needs_symbolic(system, &opts.eigen) {
-            return eigen::solve(system, &opts.eigen);
-        }
-        if symbolic.as_ref().is_none_or(|s| !s.serves(system)) {
-            *symbolic = None;
-            *symbolic = Some(eigen::Symbolic::new(system)?);
-            counters.symbolic += 1;
-        }
-        counters.numeric_factor += 1;
-        eigen::solve_with_progress(system, &opts.eigen, symbolic.as_ref(), &crate::modes::eigen_lines(say))
+        let solved = if eigen::needs_symbolic(system, &opts.eigen) {
+            if symbolic.as_ref().is_none_or(|s| !s.serves(system)) {
+                *symbolic = None;
+                // an analysis made for this solve either way: the static solve's or a new one
+                *symbolic = Some(match shared.take().filter(|s| s.serves(system)) {
+                    Some(s) => s,
+                    None => eigen::Symbolic::new(system)?,
+                });
+                counters.symbolic += 1;
+            }
+            counters.numeric_factor += 1;
+            eigen::solve_with_progress(
+                system,
+                &opts.eigen,
+                symbolic.as_ref(),
+                &crate::modes::eigen_lines(say),
+            )
+        } else {
+            eigen::solve(system, &opts.eigen)
+        };
+        unproven.set(unproven.get() && !crate::statics::proves_definite(&solved, &opts.eigen));
+        solved
     };
-    let mut analysis = ModalAnalysis::from_elements_with(&model, &elems, &opts, timing, solve)
-        .map_err(ProjectError::analysis)?;
+    let solved = ModalAnalysis::from_elements_with(model, elems, &opts, timing, solve);
+    if let Some(p) = pre.as_ref().filter(|_| unproven.get()) {
+        p.check_stability(&with).map_err(statics_error)?;
+    }
+    let mut analysis = solved.map_err(ProjectError::analysis)?;
+    analysis.static_state = pre.map(|p| p.state);
     // The warnings in the order of `crate::modes::analyse`.
     let mut warnings = model.warnings.clone();
-    warnings.extend((0..model.elements.len()).flat_map(|e| crate::element::element_warnings(&model, e)));
-    warnings.extend(crate::element::model_warnings(&model));
+    warnings.extend((0..model.elements.len()).flat_map(|e| crate::element::element_warnings(model, e)));
+    warnings.extend(crate::element::model_warnings(model));
     warnings.append(&mut analysis.warnings);
     analysis.warnings = warnings;
     Ok(analysis)
+}
+
+/// A statics error as the project reports it: a model error (bad input, exit code 2) as
+/// such, the rest (a singular K, buckling) as an analysis error.
+fn statics_error(e: crate::statics::StaticsError) -> ProjectError {
+    match e {
+        crate::statics::StaticsError::Model(e) => e.into(),
+        e => ProjectError::analysis(e),
+    }
 }
 
 /// Modes stage (from cached eigenpairs): assembly around given modes, which must satisfy
@@ -132,7 +176,7 @@ pub fn analysis_from_modes(
 ) -> Result<ModalAnalysis, ProjectError> {
     let model = with_mass(project, model)?;
     let t0 = Instant::now();
-    let (elems, model) = solved_system(&model)?;
+    let (elems, model, state) = solved_system(&model)?;
     let (topology, warnings) = Topology::new(&model, &elems).map_err(ProjectError::from)?;
     let system = topology.assemble_values(&elems).map_err(ProjectError::from)?;
     crate::modes::check_finite(&model, &topology, &system).map_err(|e| match e {
@@ -166,5 +210,6 @@ pub fn analysis_from_modes(
     all.extend(crate::element::model_warnings(&model));
     all.append(&mut analysis.warnings);
     analysis.warnings = all;
+    analysis.static_state = state;
     Ok(analysis)
 }

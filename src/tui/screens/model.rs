@@ -167,6 +167,17 @@ fn facts(m: &ModelView) -> Vec<Line<'static>> {
     };
     let p = m.reference_point_m;
     v.push(Line::from(format!("base point ({}, {}, {}) m", mm(p[0]), mm(p[1]), mm(p[2]))));
+    if let Some(s) = &m.static_state {
+        // the static state the modes are taken about (issue #19)
+        v.push(Line::from(format!("preload    {}", printable(&s.load_case))));
+        let node =
+            s.max_displacement_node.map_or_else(|| "no node moves".to_string(), |n| format!("node {n}"));
+        v.push(Line::from(format!("  max |u|  {} m, {node}", num(s.max_displacement_m))));
+        // the components across the load are rounding (≈ 1e-12 of it): shown as 0
+        let scale = s.reaction_force_sum_n.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        let r = s.reaction_force_sum_n.map(|v| num(if v.abs() <= 1e-9 * scale { 0.0 } else { v }));
+        v.push(Line::from(format!("  ΣR x y z {} {} {} N", r[0], r[1], r[2])));
+    }
     v
 }
 

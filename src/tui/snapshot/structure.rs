@@ -114,6 +114,7 @@ pub(super) fn model_view(result: &RunResult) -> ModelView {
         warnings: modes.warnings(),
         wire: wireframe(result),
         modes_from: result.model.modes_from.clone(),
+        static_state: result.model.static_state.clone(),
     }
 }
 
