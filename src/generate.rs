@@ -4,4 +4,5 @@
 
 pub mod crane;
 pub mod lattice;
+pub mod pedestal;
 pub mod solid_block;

@@ -54,6 +54,8 @@ pub struct Symbolic {
     keep: Vec<usize>,
     /// [`pattern_key`] of the matrices analysed.
     key: PatternKey,
+    /// Factor entries of each ordering analysed.
+    candidates: [(Ordering, usize); 3],
 }
 
 /// Content hash (blake3) of the shared upper pattern of K and M (order, column pointers, row
@@ -146,18 +148,29 @@ impl Symbolic {
             },
         );
         let (amd, natural, dissected) = (amd?, natural?, dissected?);
+        let candidates = [
+            (Ordering::Amd, amd.len_val()),
+            (Ordering::Natural, natural.len_val()),
+            (Ordering::NestedDissection, dissected.len_val()),
+        ];
         // ties go to the first: AMD, then the natural order
         let (inner, ordering) =
             [(amd, Ordering::Amd), (natural, Ordering::Natural), (dissected, Ordering::NestedDissection)]
                 .into_iter()
                 .reduce(|best, c| if c.0.len_val() < best.0.len_val() { c } else { best })
                 .ok_or_else(|| EigenError::Faer("no ordering analysed".into()))?;
-        Ok(Self { inner, ordering, pattern, keep, key })
+        Ok(Self { inner, ordering, pattern, keep, key, candidates })
     }
 
     /// The fill-reducing ordering this analysis kept.
     pub fn ordering(&self) -> Ordering {
         self.ordering
+    }
+
+    /// The factor entries each candidate ordering would give (AMD, natural, nested
+    /// dissection); the kept one has the fewest.
+    pub fn candidates(&self) -> [(Ordering, usize); 3] {
+        self.candidates
     }
 
     /// Entries of the numeric Cholesky factor this analysis describes (dense supernode blocks

@@ -50,69 +50,6 @@ impl SolidBlock {
         Self { kind, size, cells, young: 210e9, poisson: 0.3, density: 7850.0, clamped: true }
     }
 
-    /// The elements of one cell as lists of node positions on the doubled lattice, offsets
-    /// 0..=2 from the cell's low corner (corners first, then the mid-edge nodes).
-    fn cell_elements(&self) -> Vec<Vec<[usize; 3]>> {
-        let kind = self.kind;
-        let corners: Vec<Vec<[usize; 3]>> = match kind {
-            ElementType::C3D4 | ElementType::C3D10 => {
-                let mut tets = Vec::new();
-                for perm in [[0, 1, 2], [1, 2, 0], [2, 0, 1], [0, 2, 1], [2, 1, 0], [1, 0, 2]] {
-                    let mut p = [0usize; 3];
-                    let mut path = vec![p];
-                    for &axis in &perm {
-                        p[axis] += 2;
-                        path.push(p);
-                    }
-                    // odd permutations: swap two nodes for a positive volume
-                    let even = matches!(perm, [0, 1, 2] | [1, 2, 0] | [2, 0, 1]);
-                    if !even {
-                        path.swap(1, 2);
-                    }
-                    tets.push(path);
-                }
-                tets
-            }
-            ElementType::C3D6 | ElementType::C3D15 => {
-                let tri = [[[0, 0], [2, 0], [2, 2]], [[0, 0], [2, 2], [0, 2]]];
-                tri.iter()
-                    .map(|t| {
-                        let mut w: Vec<[usize; 3]> = t.iter().map(|&[x, y]| [x, y, 0]).collect();
-                        w.extend(t.iter().map(|&[x, y]| [x, y, 2]));
-                        w
-                    })
-                    .collect()
-            }
-            _ => {
-                let hex = crate::element::solid::shape::HEX_NODES[..8]
-                    .iter()
-                    .map(|c| [(c[0] + 1.0) as usize, (c[1] + 1.0) as usize, (c[2] + 1.0) as usize])
-                    .collect();
-                vec![hex]
-            }
-        };
-        let quadratic = kind.node_count() > corners[0].len();
-        corners
-            .into_iter()
-            .map(|mut c| {
-                if quadratic {
-                    let edges = crate::element::solid::edges(kind);
-                    // the split edges run corner → mid → corner: every second pair starts at a
-                    // corner and ends at the mid-edge node
-                    let mids: Vec<[usize; 3]> = edges
-                        .chunks(2)
-                        .map(|pair| {
-                            let (a, b) = (c[pair[0][0]], c[pair[1][1]]);
-                            [a[0].midpoint(b[0]), a[1].midpoint(b[1]), a[2].midpoint(b[2])]
-                        })
-                        .collect();
-                    c.extend(mids);
-                }
-                c
-            })
-            .collect()
-    }
-
     /// The deck for `step` and the same model (source locations: the lines of the deck in
     /// file `file`).
     pub fn build(&self, file: &str, step: Step) -> Result<(String, Model), String> {
@@ -122,8 +59,7 @@ impl SolidBlock {
         if self.cells.contains(&0) || self.size.iter().any(|l| !(l.is_finite() && *l > 0.0)) {
             return Err(format!("cells {:?} and size {:?} must be positive", self.cells, self.size));
         }
-        let file: Arc<str> = Arc::from(file);
-        let cell = self.cell_elements();
+        let cell = cell_elements(self.kind);
         let [nx, ny, nz] = self.cells;
         // element connectivity on the doubled lattice, then the used lattice points numbered
         // in (z, y, x) order
@@ -145,6 +81,123 @@ impl SolidBlock {
             *v = n;
         }
         let at = |p: &[usize; 3]| index[&[p[2], p[1], p[0]]];
+        let h =
+            [self.size[0] / (2 * nx) as f64, self.size[1] / (2 * ny) as f64, self.size[2] / (2 * nz) as f64];
+        let face = |x: usize| -> Vec<usize> {
+            index.iter().filter(|(zyx, _)| zyx[2] == x).map(|(_, &n)| n).collect()
+        };
+        let mesh = Mesh {
+            title: format!(
+                "deckspec solid block: {}, {} x {} x {} m, {}x{}x{} cells (generated)",
+                self.kind.name(),
+                self.size[0],
+                self.size[1],
+                self.size[2],
+                nx,
+                ny,
+                nz
+            ),
+            kind: self.kind,
+            nodes: index
+                .keys()
+                .map(|zyx| [zyx[2] as f64 * h[0], zyx[1] as f64 * h[1], zyx[0] as f64 * h[2]])
+                .collect(),
+            elements: elements.iter().map(|nodes| nodes.iter().map(at).collect()).collect(),
+            fix: face(0),
+            tip: face(2 * nx),
+            material: [self.young, self.poisson, self.density],
+            clamped: self.clamped,
+        };
+        Ok(mesh.deck(file, step))
+    }
+}
+
+/// The elements of one hexahedral cell of `kind` as lists of node positions on the doubled
+/// lattice, offsets 0..=2 from the cell's low corner (corners first, then the mid-edge
+/// nodes): one hexahedron, six tetrahedra (Kuhn) or two wedges, as [`SolidBlock`] describes.
+/// The tetrahedra and wedges are positively oriented in a right-handed (x, y, z) lattice.
+pub(crate) fn cell_elements(kind: ElementType) -> Vec<Vec<[usize; 3]>> {
+    let corners: Vec<Vec<[usize; 3]>> = match kind {
+        ElementType::C3D4 | ElementType::C3D10 => {
+            let mut tets = Vec::new();
+            for perm in [[0, 1, 2], [1, 2, 0], [2, 0, 1], [0, 2, 1], [2, 1, 0], [1, 0, 2]] {
+                let mut p = [0usize; 3];
+                let mut path = vec![p];
+                for &axis in &perm {
+                    p[axis] += 2;
+                    path.push(p);
+                }
+                // odd permutations: swap two nodes for a positive volume
+                let even = matches!(perm, [0, 1, 2] | [1, 2, 0] | [2, 0, 1]);
+                if !even {
+                    path.swap(1, 2);
+                }
+                tets.push(path);
+            }
+            tets
+        }
+        ElementType::C3D6 | ElementType::C3D15 => {
+            let tri = [[[0, 0], [2, 0], [2, 2]], [[0, 0], [2, 2], [0, 2]]];
+            tri.iter()
+                .map(|t| {
+                    let mut w: Vec<[usize; 3]> = t.iter().map(|&[x, y]| [x, y, 0]).collect();
+                    w.extend(t.iter().map(|&[x, y]| [x, y, 2]));
+                    w
+                })
+                .collect()
+        }
+        _ => {
+            let hex = crate::element::solid::shape::HEX_NODES[..8]
+                .iter()
+                .map(|c| [(c[0] + 1.0) as usize, (c[1] + 1.0) as usize, (c[2] + 1.0) as usize])
+                .collect();
+            vec![hex]
+        }
+    };
+    let quadratic = kind.node_count() > corners[0].len();
+    corners
+        .into_iter()
+        .map(|mut c| {
+            if quadratic {
+                let edges = crate::element::solid::edges(kind);
+                // the split edges run corner → mid → corner: every second pair starts at a
+                // corner and ends at the mid-edge node
+                let mids: Vec<[usize; 3]> = edges
+                    .chunks(2)
+                    .map(|pair| {
+                        let (a, b) = (c[pair[0][0]], c[pair[1][1]]);
+                        [a[0].midpoint(b[0]), a[1].midpoint(b[1]), a[2].midpoint(b[2])]
+                    })
+                    .collect();
+                c.extend(mids);
+            }
+            c
+        })
+        .collect()
+}
+
+/// A solid mesh ready to be written: node positions (numbered 1.. in this order), element
+/// connectivity (indices into `nodes`), the node sets `FIX` (clamped in ux uy uz when
+/// `clamped`) and `TIP` (where [`Step::StaticTipLoad`] loads), one isotropic material
+/// (E, ν, ρ). Shared by the generators of solid models ([`SolidBlock`],
+/// `super::pedestal::Pedestal`).
+pub(crate) struct Mesh {
+    /// The deck's first comment line (after `** `).
+    pub title: String,
+    pub kind: ElementType,
+    pub nodes: Vec<[f64; 3]>,
+    pub elements: Vec<Vec<usize>>,
+    pub fix: Vec<usize>,
+    pub tip: Vec<usize>,
+    pub material: [f64; 3],
+    pub clamped: bool,
+}
+
+impl Mesh {
+    /// The deck for `step` and the same model (source locations: the lines of the deck in
+    /// file `file`).
+    pub fn deck(self, file: &str, step: Step) -> (String, Model) {
+        let file: Arc<str> = Arc::from(file);
         let mut s = String::new();
         let mut line = 0usize;
         let loc = |line: usize| SourceLoc::new(&file, line, 1);
@@ -155,30 +208,15 @@ impl SolidBlock {
             line
         };
         let mut model = Model::default();
-        push(
-            &mut s,
-            &format!(
-                "** deckspec solid block: {}, {} x {} x {} m, {}x{}x{} cells (generated)",
-                self.kind.name(),
-                self.size[0],
-                self.size[1],
-                self.size[2],
-                nx,
-                ny,
-                nz
-            ),
-        );
+        push(&mut s, &format!("** {}", self.title));
         push(&mut s, "*NODE, NSET=NALL");
-        let h =
-            [self.size[0] / (2 * nx) as f64, self.size[1] / (2 * ny) as f64, self.size[2] / (2 * nz) as f64];
-        for (zyx, &n) in &index {
-            let xyz = [zyx[2] as f64 * h[0], zyx[1] as f64 * h[1], zyx[0] as f64 * h[2]];
+        for (n, xyz) in self.nodes.iter().enumerate() {
             let l = push(&mut s, &format!("{}, {:.12e}, {:.12e}, {:.12e}", n + 1, xyz[0], xyz[1], xyz[2]));
-            model.nodes.push(Node { id: NodeId(n as u64 + 1), xyz, loc: loc(l) });
+            model.nodes.push(Node { id: NodeId(n as u64 + 1), xyz: *xyz, loc: loc(l) });
         }
         push(&mut s, &format!("*ELEMENT, TYPE={}, ELSET=SOLID", self.kind.name()));
-        for (e, nodes) in elements.iter().enumerate() {
-            let ids: Vec<String> = nodes.iter().map(|p| (at(p) + 1).to_string()).collect();
+        for (e, nodes) in self.elements.iter().enumerate() {
+            let ids: Vec<String> = nodes.iter().map(|n| (n + 1).to_string()).collect();
             // at most 16 entries on a data line: continue the 20-node elements
             let text = if ids.len() > 15 {
                 format!("{}, {},\n{}", e + 1, ids[..15].join(", "), ids[15..].join(", "))
@@ -189,16 +227,14 @@ impl SolidBlock {
             model.elements.push(Element {
                 id: ElementId(e as u64 + 1),
                 kind: self.kind,
-                nodes: nodes.iter().map(at).collect(),
+                nodes: nodes.clone(),
                 property: Some(0),
                 prestress: None,
                 loc: loc(l + 1 - text.lines().count()),
             });
         }
-        let face = |x: usize| -> Vec<usize> {
-            index.iter().filter(|(zyx, _)| zyx[2] == x).map(|(_, &n)| n).collect()
-        };
-        for (name, nodes) in [("FIX", face(0)), ("TIP", face(2 * nx))] {
+        let n_elements = self.elements.len();
+        for (name, nodes) in [("FIX", self.fix), ("TIP", self.tip)] {
             push(&mut s, &format!("*NSET, NSET={name}"));
             for chunk in nodes.chunks(16) {
                 let ids: Vec<String> = chunk.iter().map(|n| (n + 1).to_string()).collect();
@@ -206,19 +242,20 @@ impl SolidBlock {
             }
             model.nsets.insert(name.to_string(), nodes);
         }
-        model.elsets.insert("SOLID".to_string(), (0..elements.len()).collect());
+        model.elsets.insert("SOLID".to_string(), (0..n_elements).collect());
+        let [young, poisson, density] = self.material;
         let l = push(&mut s, "*MATERIAL, NAME=STEEL");
         model.materials.push(Material {
             name: "STEEL".to_string(),
-            young: Some(self.young),
-            poisson: Some(self.poisson),
-            density: Some(self.density),
+            young: Some(young),
+            poisson: Some(poisson),
+            density: Some(density),
             loc: loc(l),
         });
         push(&mut s, "*ELASTIC");
-        push(&mut s, &format!("{:e}, {}", self.young, self.poisson));
+        push(&mut s, &format!("{young:e}, {poisson}"));
         push(&mut s, "*DENSITY");
-        push(&mut s, &format!("{}", self.density));
+        push(&mut s, &format!("{density}"));
         let l = push(&mut s, "*SOLID SECTION, ELSET=SOLID, MATERIAL=STEEL");
         model.properties.push(Property::Solid { material: 0, loc: loc(l) });
         if self.clamped {
@@ -245,7 +282,7 @@ impl SolidBlock {
             }
         }
         push(&mut s, "*END STEP");
-        Ok((s, model))
+        (s, model)
     }
 }
 
