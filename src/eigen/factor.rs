@@ -117,6 +117,20 @@ fn diagonal(col_ptr: &[usize], row_idx: &[usize], val: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// Nonzeros of the Cholesky factor of the upper pattern `a` in its own order (diagonal
+/// included): the sum of the elimination tree's column counts.
+fn natural_factor_nonzeros(a: faer::sparse::SymbolicSparseColMatRef<'_, usize>) -> Result<usize, EigenError> {
+    use faer::sparse::linalg::cholesky::simplicial;
+    let n = a.nrows();
+    let mut etree = vec![0isize; n];
+    let mut counts = vec![0usize; n];
+    let mut mem =
+        MemBuffer::try_new(simplicial::prefactorize_symbolic_cholesky_scratch::<usize>(n, a.compute_nnz()))
+            .map_err(|_| EigenError::Faer("out of memory in the symbolic analysis".into()))?;
+    simplicial::prefactorize_symbolic_cholesky(&mut etree, &mut counts, a, MemStack::new(&mut mem));
+    Ok(counts.iter().sum())
+}
+
 impl Symbolic {
     /// Analyses the nonzero pattern of K and M, keeping the ordering with the smaller factor.
     pub fn new(sys: &SystemMatrices) -> Result<Self, EigenError> {
@@ -131,8 +145,15 @@ impl Symbolic {
                 .map_err(faer_err)
         };
         // AMD on one thread, the dissection and the other two analyses on the other: each
-        // analysis is the same whichever thread makes it, so the choice is too.
-        let (amd, (natural, dissected)) = rayon::join(
+        // analysis is the same whichever thread makes it, so the choice is too. The natural
+        // order's full (supernodal) analysis is made only where it can win: its exact count of
+        // factor nonzeros (the elimination tree's column counts, cheap) is a lower bound of
+        // the entries its analysis would store (supernodal blocks hold at least the nonzeros,
+        // simplicial ones exactly them), so when that count already exceeds the dissection's
+        // stored entries, the dissection beats it strictly and the choice below is the one the
+        // full analysis would make. On a 3-D solid it saves the longest analysis: 387 M entries
+        // on the 100,440-DOF pedestal of `benches/solid.rs`.
+        let (amd, rest) = rayon::join(
             || analyse(SymmetricOrdering::Amd),
             || {
                 let (ptr, rows) = (pattern.col_ptr(), pattern.row_idx());
@@ -141,24 +162,34 @@ impl Symbolic {
                 for (k, &v) in order.iter().enumerate() {
                     inverse[v] = k;
                 }
-                let natural = analyse(SymmetricOrdering::Identity);
                 let dissected =
                     analyse(SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&order, &inverse, n)));
-                (natural, dissected)
+                let natural_nnz = natural_factor_nonzeros(pattern_ref)?;
+                let natural = match &dissected {
+                    Ok(d) if natural_nnz > d.len_val() => Err(natural_nnz),
+                    _ => Ok(analyse(SymmetricOrdering::Identity)),
+                };
+                Ok::<_, EigenError>((natural, dissected))
             },
         );
-        let (amd, natural, dissected) = (amd?, natural?, dissected?);
+        let (natural, dissected) = rest?;
+        let (amd, dissected) = (amd?, dissected?);
+        let natural = match natural {
+            Ok(analysis) => Ok(analysis?),
+            Err(nnz) => Err(nnz),
+        };
         let candidates = [
             (Ordering::Amd, amd.len_val()),
-            (Ordering::Natural, natural.len_val()),
+            (Ordering::Natural, natural.as_ref().map_or_else(|&nnz| nnz, |a| a.len_val())),
             (Ordering::NestedDissection, dissected.len_val()),
         ];
         // ties go to the first: AMD, then the natural order
-        let (inner, ordering) =
-            [(amd, Ordering::Amd), (natural, Ordering::Natural), (dissected, Ordering::NestedDissection)]
-                .into_iter()
-                .reduce(|best, c| if c.0.len_val() < best.0.len_val() { c } else { best })
-                .ok_or_else(|| EigenError::Faer("no ordering analysed".into()))?;
+        let (inner, ordering) = [Some((amd, Ordering::Amd)), natural.ok().map(|a| (a, Ordering::Natural))]
+            .into_iter()
+            .flatten()
+            .chain([(dissected, Ordering::NestedDissection)])
+            .reduce(|best, c| if c.0.len_val() < best.0.len_val() { c } else { best })
+            .ok_or_else(|| EigenError::Faer("no ordering analysed".into()))?;
         Ok(Self { inner, ordering, pattern, keep, key, candidates })
     }
 
@@ -168,7 +199,9 @@ impl Symbolic {
     }
 
     /// The factor entries each candidate ordering would give (AMD, natural, nested
-    /// dissection); the kept one has the fewest.
+    /// dissection); the kept one has the fewest. For the natural order when its full analysis
+    /// was not made (see [`Self::new`]): its exact count of factor nonzeros, which already
+    /// exceeded the dissection's entries.
     pub fn candidates(&self) -> [(Ordering, usize); 3] {
         self.candidates
     }

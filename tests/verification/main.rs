@@ -12,6 +12,7 @@ mod fatigue_rainflow;
 mod import_calculix;
 mod longterm_montecarlo;
 mod nastran_decks;
+mod pedestal_calculix;
 mod quadratic_elements;
 mod reference;
 mod shell_nodal_thickness;
