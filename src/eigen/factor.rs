@@ -117,18 +117,48 @@ fn diagonal(col_ptr: &[usize], row_idx: &[usize], val: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// Nonzeros of the Cholesky factor of the upper pattern `a` in its own order (diagonal
-/// included): the sum of the elimination tree's column counts.
-fn natural_factor_nonzeros(a: faer::sparse::SymbolicSparseColMatRef<'_, usize>) -> Result<usize, EigenError> {
-    use faer::sparse::linalg::cholesky::simplicial;
-    let n = a.nrows();
-    let mut etree = vec![0isize; n];
-    let mut counts = vec![0usize; n];
-    let mut mem =
-        MemBuffer::try_new(simplicial::prefactorize_symbolic_cholesky_scratch::<usize>(n, a.compute_nnz()))
-            .map_err(|_| EigenError::Faer("out of memory in the symbolic analysis".into()))?;
-    simplicial::prefactorize_symbolic_cholesky(&mut etree, &mut counts, a, MemStack::new(&mut mem));
-    Ok(counts.iter().sum())
+/// Nonzeros of the Cholesky factor of the upper pattern (`col_ptr`, `row_idx`, diagonal
+/// included) in its own order, counted row by row up to `limit`: `None` once the count
+/// exceeds it (so the work is at most O(limit + nnz(A)), not O(nnz(L))). Row j of L holds
+/// the diagonal and the union of the elimination-tree paths from each i < j with a_ij ≠ 0
+/// up to j (the row subtree, Liu 1986); the tree is built by Liu's algorithm with path
+/// compression.
+fn natural_factor_nonzeros(col_ptr: &[usize], row_idx: &[usize], limit: usize) -> Option<usize> {
+    const NONE: usize = usize::MAX;
+    let n = col_ptr.len() - 1;
+    let (mut parent, mut ancestor) = (vec![NONE; n], vec![NONE; n]);
+    for j in 0..n {
+        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+            let mut r = i;
+            while r < j && ancestor[r] != NONE && ancestor[r] != j {
+                let t = ancestor[r];
+                ancestor[r] = j;
+                r = t;
+            }
+            if r < j && ancestor[r] == NONE {
+                ancestor[r] = j;
+                parent[r] = j;
+            }
+        }
+    }
+    let mut mark = vec![NONE; n];
+    let mut count = 0usize;
+    for j in 0..n {
+        mark[j] = j;
+        count += 1;
+        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+            let mut r = i;
+            while r < j && mark[r] != j {
+                mark[r] = j;
+                count += 1;
+                r = parent[r];
+            }
+        }
+        if count > limit {
+            return None;
+        }
+    }
+    Some(count)
 }
 
 impl Symbolic {
@@ -146,13 +176,13 @@ impl Symbolic {
         };
         // AMD on one thread, the dissection and the other two analyses on the other: each
         // analysis is the same whichever thread makes it, so the choice is too. The natural
-        // order's full (supernodal) analysis is made only where it can win: its exact count of
-        // factor nonzeros (the elimination tree's column counts, cheap) is a lower bound of
+        // order's analysis is made only where it can win: its count of factor nonzeros (row
+        // subtrees, counted only up to the dissection's stored entries) is a lower bound of
         // the entries its analysis would store (supernodal blocks hold at least the nonzeros,
-        // simplicial ones exactly them), so when that count already exceeds the dissection's
-        // stored entries, the dissection beats it strictly and the choice below is the one the
-        // full analysis would make. On a 3-D solid it saves the longest analysis: 387 M entries
-        // on the 100,440-DOF pedestal of `benches/solid.rs`.
+        // simplicial ones exactly them), so when that count exceeds the dissection's, the
+        // dissection beats it strictly and the choice below is the one the full analysis
+        // would make. On a 3-D solid it saves the longest analysis: 387 M entries (284 M
+        // nonzeros) on the 100,440-DOF pedestal of `benches/solid.rs`.
         let (amd, rest) = rayon::join(
             || analyse(SymmetricOrdering::Amd),
             || {
@@ -164,10 +194,10 @@ impl Symbolic {
                 }
                 let dissected =
                     analyse(SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&order, &inverse, n)));
-                let natural_nnz = natural_factor_nonzeros(pattern_ref)?;
-                let natural = match &dissected {
-                    Ok(d) if natural_nnz > d.len_val() => Err(natural_nnz),
-                    _ => Ok(analyse(SymmetricOrdering::Identity)),
+                let limit = dissected.as_ref().map_or(usize::MAX, SymbolicCholesky::len_val);
+                let natural = match natural_factor_nonzeros(ptr, rows, limit) {
+                    None => Err(limit),
+                    Some(_) => Ok(analyse(SymmetricOrdering::Identity)),
                 };
                 Ok::<_, EigenError>((natural, dissected))
             },
@@ -180,7 +210,7 @@ impl Symbolic {
         };
         let candidates = [
             (Ordering::Amd, amd.len_val()),
-            (Ordering::Natural, natural.as_ref().map_or_else(|&nnz| nnz, |a| a.len_val())),
+            (Ordering::Natural, natural.as_ref().map_or_else(|&limit| limit, SymbolicCholesky::len_val)),
             (Ordering::NestedDissection, dissected.len_val()),
         ];
         // ties go to the first: AMD, then the natural order
@@ -199,9 +229,8 @@ impl Symbolic {
     }
 
     /// The factor entries each candidate ordering would give (AMD, natural, nested
-    /// dissection); the kept one has the fewest. For the natural order when its full analysis
-    /// was not made (see [`Self::new`]): its exact count of factor nonzeros, which already
-    /// exceeded the dissection's entries.
+    /// dissection); the kept one has the fewest. For the natural order when its analysis was
+    /// not made (see [`Self::new`]): the dissection's count, which its nonzeros exceed.
     pub fn candidates(&self) -> [(Ordering, usize); 3] {
         self.candidates
     }
@@ -420,6 +449,37 @@ mod tests {
         SystemMatrices {
             k: SparseColMat::try_new_from_triplets(n, n, &kt).unwrap(),
             m: SparseColMat::try_new_from_triplets(n, n, &mt).unwrap(),
+        }
+    }
+
+    #[test]
+    fn the_natural_count_is_the_factors_nonzeros_and_stops_at_its_limit() {
+        // A small C3D10 column (4 × 2 × 2 cells, 588 DOFs) in its own DOF order and on the
+        // chain: the row-subtree count equals the sum of faer's elimination-tree column
+        // counts exactly, and a limit one below it stops the count.
+        use crate::generate::solid_block::{SolidBlock, Step};
+        let block = SolidBlock::steel(crate::model::ElementType::C3D10, [0.4, 0.2, 0.2], [4, 2, 2]);
+        let (_, model) = block.build("column.inp", Step::Frequency(1)).expect("block");
+        let elems: Vec<_> = (0..model.elements.len())
+            .map(|e| crate::element::element_matrices(&model, e).expect("element"))
+            .collect();
+        let (topo, _) = crate::assembly::Topology::new(&model, &elems).expect("topology");
+        for sys in [topo.assemble_values(&elems).expect("assembly"), chain(30)] {
+            let symbolic = Symbolic::new(&sys).unwrap();
+            let a = symbolic.pattern.as_ref();
+            let n = a.nrows();
+            let (mut etree, mut counts) = (vec![0isize; n], vec![0usize; n]);
+            use faer::sparse::linalg::cholesky::simplicial;
+            let mut mem = MemBuffer::new(simplicial::prefactorize_symbolic_cholesky_scratch::<usize>(
+                n,
+                a.compute_nnz(),
+            ));
+            simplicial::prefactorize_symbolic_cholesky(&mut etree, &mut counts, a, MemStack::new(&mut mem));
+            let exact: usize = counts.iter().sum();
+            assert!(exact > 2 * n - 2, "{exact}");
+            assert_eq!(natural_factor_nonzeros(a.col_ptr(), a.row_idx(), usize::MAX), Some(exact));
+            assert_eq!(natural_factor_nonzeros(a.col_ptr(), a.row_idx(), exact), Some(exact));
+            assert_eq!(natural_factor_nonzeros(a.col_ptr(), a.row_idx(), exact - 1), None);
         }
     }
 

@@ -137,9 +137,12 @@ impl Pedestal {
         }
         let [ri, ro, rf] = self.radii();
         let positive = |v: f64| v.is_finite() && v > 0.0;
-        if !(positive(self.wall) && positive(ri) && positive(self.flange_thickness))
-            || !(positive(self.height - self.flange_thickness) && rf >= ro)
-        {
+        let valid = positive(self.wall)
+            && positive(ri)
+            && positive(self.flange_thickness)
+            && positive(self.height - self.flange_thickness)
+            && rf >= ro;
+        if !valid {
             return Err(format!(
                 "pedestal Ø {} m, wall {} m, height {} m, flange Ø {} m × {} m: need 0 < wall < radius, \
                  0 < flange thickness < height and flange Ø ≥ outer Ø",
