@@ -349,19 +349,22 @@ fn tie_and_element_surface_refusals_name_the_line() {
         (
             with("*SURFACE, NAME=BAD\n1, SPOS\n*TIE, NAME=T1\nSB, BAD\n"),
             "*SURFACE, NAME=BAD",
-            "+1:4: *SURFACE: face SPOS of a shell is not supported yet (read: the faces S1 ... S6 of solid elements)"
+            "+1:4: *SURFACE: element 1 is a C3D8 element, not a shell (S3, S4, S4R, S6, S8, S8R): SPOS names a side \
+             or an edge of a shell"
                 .into(),
         ),
         (
             with("*SURFACE, NAME=BAD\n1, S7\n*TIE, NAME=T1\nSB, BAD\n"),
             "*SURFACE, NAME=BAD",
-            "+1:4: *SURFACE: face label 'S7' is not one of S1 ... S6 (the faces of solid elements)".into(),
+            "+1:4: *SURFACE: face label 'S7' is not one of S1 ... S6 (the faces of solid elements), SPOS, SNEG (the \
+             sides of shells) or E1 ... E4 (the edges of shells)"
+                .into(),
         ),
         (
             with("*SURFACE, NAME=BAD\n1\n*TIE, NAME=T1\nSB, BAD\n"),
             "*SURFACE, NAME=BAD",
             "+1:1: *SURFACE: missing face label: an element surface names each face (element or element set, then \
-             S1 ... S6)"
+             S1 ... S6 of a solid, SPOS, SNEG or E1 ... E4 of a shell)"
                 .into(),
         ),
         (
@@ -550,8 +553,8 @@ fn a_kinematic_coupling_on_an_element_surface_couples_the_faces_nodes() {
     assert!(by_faces[0] < 0.95 * bare[0], "{} vs {}", by_faces[0], bare[0]);
 }
 
-/// A face a solid type does not have, and a slave node of a beam (whose rotations a tie
-/// does not tie), with their exact messages.
+/// A face a solid type does not have, and a slave node of a beam (beam ties are not read;
+/// shell ties are `inp_tie_shell.rs`'s), with their exact messages.
 #[test]
 fn a_missing_face_and_a_slave_node_with_rotations_are_refused() {
     let tet = "*NODE\n80001, 2.0, 0.0, 0.0\n80002, 2.1, 0.0, 0.0\n80003, 2.0, 0.1, 0.0\n80004, 2.0, 0.0, 0.1\n\
@@ -571,8 +574,8 @@ fn a_missing_face_and_a_slave_node_with_rotations_are_refused() {
     assert_eq!(
         err(&text),
         format!(
-            "bad.inp:{l}:1: *TIE T1: node 90001 of slave surface SN belongs to a B31 element: tying a node with \
-             rotations (beam or shell) is not supported yet (CalculiX expands such elements into solids first)"
+            "bad.inp:{l}:1: *TIE T1: node 90001 of slave surface SN belongs to a B31 element: tying a beam node \
+             is not supported yet (ties are read between solids and between shells)"
         )
     );
 }

@@ -30,6 +30,7 @@ mod inp_reader;
 mod inp_solid;
 mod inp_spellings;
 mod inp_tie;
+mod inp_tie_shell;
 mod inp_transform;
 mod longterm_fatigue;
 mod model_faults;

@@ -18,17 +18,24 @@
 //!   triangles' centroids to an edge, a third of a triangle's height; the two agree for
 //!   linear faces split in two triangles, CalculiX's is smaller on quadratic faces).
 //!
+//! - between shells (the master surface made of shell sides `SPOS`/`SNEG` or edges `E1` …
+//!   `E4`, the slave nodes shell nodes), the slave node's three rotations are tied to the
+//!   master's nodal rotations with the same shape functions, θ_s = Σ N_i(ξ, η) θ_i, as Abaqus
+//!   ties shells unless `NO ROTATION` (which is refused); the N_i sum to one, so a rigid
+//!   rotation passes the tie. CalculiX has no such tie: it expands shells into solids
+//!   before it ties them.
+//!
 //! Refused: a master node surface, a slave node that is also a node of the master surface,
-//! a slave node of a beam or shell element (its rotations: CalculiX expands such elements
-//! into solids before it ties them).
+//! a slave node of a beam element, a shell slave with a solid master and a solid slave with
+//! a shell master (Abaqus offsets those by the shell's thickness, which is not done here),
+//! a master surface that mixes solid faces and shell sides or edges.
 
 use super::vec3::{cross, dot, sub};
 use std::collections::{HashMap, HashSet};
 
 use super::super::deck::Deck;
 use super::err;
-use super::surfaces::{Face, element_faces, surface, surface_nodes};
-use crate::element::solid::faces::FaceShape;
+use super::surfaces::{Face, Shape, element_faces, surface, surface_nodes};
 use crate::model::{Diagnostic, Dof, ElementType, Equation, Model, ModelError, NodeIdx};
 
 /// How many untied nodes a warning names.
@@ -47,44 +54,42 @@ pub(super) fn ties(
         return Ok(());
     }
     let nn = model.nodes.len();
-    let mut fixed = vec![[false; 3]; nn];
+    let mut fixed = vec![[false; 6]; nn];
     for s in &model.supports {
         for d in &s.dofs {
-            if d.index() < 3 {
-                fixed[s.node][d.index()] = true;
-            }
+            fixed[s.node][d.index()] = true;
         }
     }
-    let mut dependent = vec![[false; 3]; nn];
+    let mut dependent = vec![[false; 6]; nn];
     for link in &model.links {
         for &n in &link.dependents {
-            dependent[n] = [true; 3];
+            dependent[n] = [true; 6];
         }
     }
     for eq in &model.equations {
         if let Some(&(n, d, _)) = eq.terms.first() {
-            if d.index() < 3 {
-                dependent[n][d.index()] = true;
-            }
+            dependent[n][d.index()] = true;
         }
     }
+    // The nodes with rotations: of a beam (refused as slave nodes) or else of a shell.
     let mut rotations: Vec<Option<ElementType>> = vec![None; nn];
     for el in &model.elements {
-        if matches!(
+        let beam =
+            matches!(el.kind, ElementType::B31 | ElementType::B33 | ElementType::B32 | ElementType::B32R);
+        let shell = matches!(
             el.kind,
-            ElementType::B31
-                | ElementType::B33
-                | ElementType::B32
-                | ElementType::B32R
-                | ElementType::S3
+            ElementType::S3
                 | ElementType::S4
                 | ElementType::S4R
                 | ElementType::S6
                 | ElementType::S8
                 | ElementType::S8R
-        ) {
+        );
+        if beam || shell {
             for &n in &el.nodes {
-                rotations[n] = Some(el.kind);
+                if beam || rotations[n].is_none() {
+                    rotations[n] = Some(el.kind);
+                }
             }
         }
     }
@@ -120,6 +125,18 @@ pub(super) fn ties(
                 format!("slave surface {} has no nodes", slave_name.text),
             ));
         }
+        if faces.iter().any(|f| f.shell) && faces.iter().any(|f| !f.shell) {
+            return Err(err(
+                &master_name.loc,
+                &entity,
+                format!(
+                    "master surface {} mixes faces of solid elements with sides or edges of shells: a tie's \
+                     master surface is read all solid or all shell",
+                    master_name.text
+                ),
+            ));
+        }
+        let shell_master = faces[0].shell;
         let on_master: HashSet<NodeIdx> = faces.iter().flat_map(|f| f.nodes.iter().copied()).collect();
         for &s in &slaves {
             let name = model.node_name(model.nodes[s].id);
@@ -134,24 +151,53 @@ pub(super) fn ties(
                     ),
                 ));
             }
-            if let Some(kind) = rotations[s] {
-                return Err(err(
-                    &slave_name.loc,
-                    &entity,
-                    format!(
-                        "{name} of slave surface {} belongs to a {} element: tying a node with rotations (beam \
-                         or shell) is not supported yet (CalculiX expands such elements into solids first)",
-                        slave_name.text,
-                        kind.name()
-                    ),
-                ));
+            match rotations[s] {
+                Some(kind @ (ElementType::B31 | ElementType::B33 | ElementType::B32 | ElementType::B32R)) => {
+                    return Err(err(
+                        &slave_name.loc,
+                        &entity,
+                        format!(
+                            "{name} of slave surface {} belongs to a {} element: tying a beam node is not \
+                             supported yet (ties are read between solids and between shells)",
+                            slave_name.text,
+                            kind.name()
+                        ),
+                    ));
+                }
+                Some(kind) if !shell_master => {
+                    return Err(err(
+                        &slave_name.loc,
+                        &entity,
+                        format!(
+                            "{name} of slave surface {} belongs to a {} shell and master surface {} has faces of \
+                             solid elements: a shell-to-solid tie is not supported yet (ties are read between \
+                             solids and between shells)",
+                            slave_name.text,
+                            kind.name(),
+                            master_name.text
+                        ),
+                    ));
+                }
+                None if shell_master => {
+                    return Err(err(
+                        &slave_name.loc,
+                        &entity,
+                        format!(
+                            "{name} of slave surface {} has no rotations (it is not a shell node) and master \
+                             surface {} is made of shell sides or edges: a solid-to-shell tie is not supported \
+                             yet (ties are read between solids and between shells)",
+                            slave_name.text, master_name.text
+                        ),
+                    ));
+                }
+                _ => {}
             }
         }
         let coords = |f: &Face, model: &Model| -> Vec<[f64; 3]> {
             f.nodes.iter().map(|&n| model.nodes[n].xyz).collect()
         };
         let tolerance = tie.tolerance.unwrap_or_else(|| {
-            let sum: f64 = faces.iter().map(|f| face_area(f.shape, &coords(f, model)).sqrt() / 3.0).sum();
+            let sum: f64 = faces.iter().map(|f| face_size(f.shape, &coords(f, model)) / 3.0).sum();
             0.025 * sum / faces.len() as f64
         });
         let grid = Grid::new(&faces, model, tolerance);
@@ -176,7 +222,10 @@ pub(super) fn ties(
             tied += 1;
             let f = &faces[fi];
             let v = f.shape.eval(xi[0], xi[1]);
-            for d in 0..3 {
+            // A shell's rotations follow the master's nodal rotations with the same shape
+            // functions (Abaqus's shell-to-shell tie; both sides are shells here).
+            let count = if shell_master { 6 } else { 3 };
+            for d in 0..count {
                 let dof = Dof::ALL[d];
                 if fixed[s][d] || dependent[s][d] {
                     let why = if fixed[s][d] {
@@ -260,19 +309,27 @@ fn fmt_len(x: f64) -> String {
     format!("{x:e}")
 }
 
-/// The area of a face from its corners (exact for a planar face; a quadratic face's
-/// curvature is neglected, which is all a typical size needs).
-fn face_area(shape: FaceShape, x: &[[f64; 3]]) -> f64 {
+/// The size of a face: the square root of its area from its corners (exact for a planar
+/// face; a quadratic face's curvature is neglected, which is all a typical size needs), or
+/// an edge's length between its ends.
+fn face_size(shape: Shape, x: &[[f64; 3]]) -> f64 {
+    if shape.is_line() {
+        let d = sub(x[1], x[0]);
+        return dot(d, d).sqrt();
+    }
     let c = if shape.is_triangle() {
         cross(sub(x[1], x[0]), sub(x[2], x[0]))
     } else {
         cross(sub(x[2], x[0]), sub(x[3], x[1]))
     };
-    0.5 * dot(c, c).sqrt()
+    (0.5 * dot(c, c).sqrt()).sqrt()
 }
 
-/// (ξ, η) kept inside the face's natural domain.
-fn clamp(shape: FaceShape, xi: [f64; 2]) -> [f64; 2] {
+/// (ξ, η) kept inside the face's natural domain (an edge's: ξ ∈ [−1, 1], η = 0).
+fn clamp(shape: Shape, xi: [f64; 2]) -> [f64; 2] {
+    if shape.is_line() {
+        return [xi[0].clamp(-1.0, 1.0), 0.0];
+    }
     if !shape.is_triangle() {
         return [xi[0].clamp(-1.0, 1.0), xi[1].clamp(-1.0, 1.0)];
     }
@@ -293,7 +350,7 @@ fn clamp(shape: FaceShape, xi: [f64; 2]) -> [f64; 2] {
 /// The point of a face closest to `p`: its natural coordinates, the point and its distance
 /// to `p`. Gauss–Newton on |x(ξ, η) − p|², each step kept inside the face; on a planar face
 /// it converges in one or two steps, on a curved quadratic face in a few more.
-fn project(shape: FaceShape, x: &[[f64; 3]], p: [f64; 3]) -> ([f64; 2], [f64; 3], f64) {
+fn project(shape: Shape, x: &[[f64; 3]], p: [f64; 3]) -> ([f64; 2], [f64; 3], f64) {
     let n = shape.node_count();
     let at = |xi: [f64; 2]| {
         let v = shape.eval(xi[0], xi[1]);
@@ -312,12 +369,19 @@ fn project(shape: FaceShape, x: &[[f64; 3]], p: [f64; 3]) -> ([f64; 2], [f64; 3]
         let (f, g1, g2) = at(xi);
         let r = sub(f, p);
         let (a11, a12, a22) = (dot(g1, g1), dot(g1, g2), dot(g2, g2));
-        let det = a11 * a22 - a12 * a12;
-        if det.partial_cmp(&1e-300) != Some(std::cmp::Ordering::Greater) {
-            break;
-        }
         let (b1, b2) = (-dot(g1, r), -dot(g2, r));
-        let d = [(a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det];
+        let d = if shape.is_line() {
+            if a11.partial_cmp(&1e-300) != Some(std::cmp::Ordering::Greater) {
+                break;
+            }
+            [b1 / a11, 0.0]
+        } else {
+            let det = a11 * a22 - a12 * a12;
+            if det.partial_cmp(&1e-300) != Some(std::cmp::Ordering::Greater) {
+                break;
+            }
+            [(a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det]
+        };
         let next = clamp(shape, [xi[0] + d[0], xi[1] + d[1]]);
         let step = (next[0] - xi[0]).abs() + (next[1] - xi[1]).abs();
         xi = next;
@@ -392,23 +456,24 @@ fn cell(x: [f64; 3], h: f64) -> [i64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::element::solid::faces::FaceShape;
 
     /// A point above a planar bilinear face projects onto the foot of its perpendicular,
     /// with the shape functions that interpolate it; a point beyond an edge onto the edge.
     #[test]
     fn projection_onto_a_face_is_the_closest_point() {
         let x = [[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [2.0, 1.0, 0.0], [0.0, 1.0, 0.0]];
-        let (xi, f, d) = project(FaceShape::Quad4, &x, [0.5, 0.25, 0.3]);
+        let (xi, f, d) = project(Shape::Face(FaceShape::Quad4), &x, [0.5, 0.25, 0.3]);
         assert!((xi[0] + 0.5).abs() < 1e-14 && (xi[1] + 0.5).abs() < 1e-14, "{xi:?}");
         assert!((f[0] - 0.5).abs() < 1e-14 && (f[1] - 0.25).abs() < 1e-14 && f[2].abs() < 1e-14);
         assert!((d - 0.3).abs() < 1e-14);
-        let (xi, _, d) = project(FaceShape::Quad4, &x, [3.0, 0.5, 0.0]);
+        let (xi, _, d) = project(Shape::Face(FaceShape::Quad4), &x, [3.0, 0.5, 0.0]);
         assert!((xi[0] - 1.0).abs() < 1e-14 && xi[1].abs() < 1e-14 && (d - 1.0).abs() < 1e-14);
         let t = [[0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [0.0, 1.0, 1.0]];
-        let (xi, _, d) = project(FaceShape::Tri3, &t, [0.2, 0.3, 0.0]);
+        let (xi, _, d) = project(Shape::Face(FaceShape::Tri3), &t, [0.2, 0.3, 0.0]);
         assert!((xi[0] - 0.2).abs() < 1e-14 && (xi[1] - 0.3).abs() < 1e-14 && (d - 1.0).abs() < 1e-14);
         // beyond the hypotenuse: the closest point is on it
-        let (xi, _, _) = project(FaceShape::Tri3, &t, [1.0, 1.0, 1.0]);
+        let (xi, _, _) = project(Shape::Face(FaceShape::Tri3), &t, [1.0, 1.0, 1.0]);
         assert!((xi[0] - 0.5).abs() < 1e-14 && (xi[1] - 0.5).abs() < 1e-14, "{xi:?}");
     }
 
@@ -435,7 +500,7 @@ mod tests {
                 p[k] += v.n[a] * x[a][k];
             }
         }
-        let (xi, _, d) = project(FaceShape::Quad8, &x, p);
+        let (xi, _, d) = project(Shape::Face(FaceShape::Quad8), &x, p);
         assert!((xi[0] - 0.3).abs() < 1e-10 && (xi[1] + 0.6).abs() < 1e-10 && d < 1e-12, "{xi:?} {d}");
     }
 }
