@@ -381,6 +381,10 @@ pub struct Model {
     /// Shell thickness at nodes (m), `*NODAL THICKNESS`: used by the shells whose
     /// `*SHELL SECTION` says NODAL THICKNESS.
     pub nodal_thickness: BTreeMap<NodeIdx, f64>,
+    /// The nodes with local axes (`*TRANSFORM`), each with the transform as a reader says
+    /// it (`*TRANSFORM, NSET=RING, TYPE=C at file:line`): their supports, equations and
+    /// loads were read in those axes, but every output is global, which a project says.
+    pub local_axes: BTreeMap<NodeIdx, String>,
 }
 
 impl Model {

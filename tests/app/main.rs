@@ -7,6 +7,7 @@ mod common;
 mod base_point;
 mod eigen_tolerance;
 mod export;
+mod local_axes_outputs;
 mod mode_cache_trust;
 mod model_files;
 mod nastran_project;

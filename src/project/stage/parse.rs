@@ -122,6 +122,7 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
         ));
     }
     load_case(project, model)?;
+    warnings.extend(local_axes_notes(project, model));
     for o in &project.outputs {
         match &o.target {
             OutputTarget::Node(id) => {
@@ -155,6 +156,38 @@ pub fn validate(project: &Project, model: &Model) -> Result<Vec<String>, Project
         }
     }
     Ok(warnings)
+}
+
+/// A note for every node output (`dof = "ux"` …) on a node with local axes (`*TRANSFORM`):
+/// its supports and loads were read in the local axes, but the output is in global axes.
+/// One note per output, naming the first such node, the output and the transform.
+fn local_axes_notes(project: &Project, model: &Model) -> Vec<String> {
+    let mut notes = Vec::new();
+    if model.local_axes.is_empty() {
+        return notes;
+    }
+    for o in project.outputs.iter().filter(|o| !o.dofs.is_empty()) {
+        let nodes: Vec<crate::model::NodeIdx> = match &o.target {
+            OutputTarget::Node(id) => model.node_index(*id).into_iter().collect(),
+            OutputTarget::Nset(s) => model.node_set(s).map(|v| v.to_vec()).unwrap_or_default(),
+            _ => continue,
+        };
+        let local: Vec<_> = nodes.iter().filter_map(|n| model.local_axes.get(n).map(|t| (*n, t))).collect();
+        let Some(&(n, transform)) = local.first() else { continue };
+        let more = match local.len() {
+            1 => String::new(),
+            k => format!(" (and {} more of its nodes)", k - 1),
+        };
+        notes.push(format!(
+            "note: {}: [[output]] \"{}\": {}{more} has local axes ({transform}); the output's DOFs ({}) are \
+             in global axes, not the local ones",
+            project.at(o.loc),
+            o.name,
+            model.node_name(model.nodes[n].id),
+            o.dofs.iter().map(|d| d.key()).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    notes
 }
 
 /// The elements an `element` / `elset` output names (empty for node targets); the error

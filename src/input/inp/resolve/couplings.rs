@@ -29,13 +29,14 @@ pub(super) fn couplings(
     model: &mut Model,
 ) -> Result<(), ModelError> {
     let entity = "*COUPLING";
+    let surfaces = super::surfaces::Surfaces::new(deck);
     for c in &deck.couplings {
         let rid = super::super::values::id(&c.ref_node, entity, "REF NODE")?;
         let r = *node_map
             .get(&rid)
             .ok_or_else(|| err(&c.ref_node.loc, entity, format!("REF NODE {rid} is not defined")))?;
         let name = &c.surface.text;
-        let surf = super::surfaces::surface(deck, &c.surface, entity)?;
+        let surf = surfaces.get(&c.surface, entity)?;
         if surf.nodes.is_none() && c.kind == CouplingKind::Distributing {
             return Err(err(
                 &c.surface.loc,

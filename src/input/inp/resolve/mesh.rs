@@ -3,6 +3,7 @@
 //! source order.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
+use std::hash::{BuildHasherDefault, Hasher};
 
 use super::super::deck::{RawElement, RawNode, SetEntry, SetOp};
 use super::{COINCIDENT_REL_TOL, err};
@@ -27,11 +28,39 @@ pub(super) fn nodes(raw: &[RawNode], model: &mut Model) -> Result<HashMap<u64, u
     Ok(map)
 }
 
-/// Warns about distinct nodes closer than the tolerance, by hashing them into cells of that
-/// size and comparing only neighbouring cells (linear time).
+/// A fast hasher for grid cells (the multiply-rotate of rustc's FxHash): the cells are not
+/// chosen by an adversary, and SipHash made the 27 look-ups per node a third of reading a
+/// 200 000-node deck.
+#[derive(Default)]
+struct CellHasher(u64);
+
+impl Hasher for CellHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut b = [0u8; 8];
+            b[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(b));
+        }
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+/// Warns about distinct nodes closer than the tolerance, by hashing them into cells and
+/// comparing each node only with the earlier nodes of the cells its box x ± tol meets
+/// (linear time).
 fn coincident_nodes(model: &mut Model) {
     let tol = COINCIDENT_REL_TOL * model.size();
-    let cell = if tol > 0.0 { tol } else { 1.0 };
+    // Cells of 16 tolerances: a node's neighbours within the tolerance lie in the cells its
+    // box x ± tol meets, one cell per axis 7 times in 8 (27 look-ups a node with cells of one
+    // tolerance made this a tenth of reading a 200 000-node deck, every look-up a cache miss).
+    let cell = if tol > 0.0 { 16.0 * tol } else { 1.0 };
     let mut lo = [f64::INFINITY; 3];
     for n in &model.nodes {
         for k in 0..3 {
@@ -39,14 +68,17 @@ fn coincident_nodes(model: &mut Model) {
         }
     }
     let key = |x: &[f64; 3]| -> [i64; 3] { std::array::from_fn(|k| ((x[k] - lo[k]) / cell).floor() as i64) };
-    let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::with_capacity(model.nodes.len());
+    let mut grid: HashMap<[i64; 3], Vec<usize>, BuildHasherDefault<CellHasher>> =
+        HashMap::with_capacity_and_hasher(model.nodes.len(), BuildHasherDefault::default());
     let mut warnings = Vec::new();
     for (i, n) in model.nodes.iter().enumerate() {
         let c = key(&n.xyz);
-        'search: for dx in -1..=1 {
-            for dy in -1..=1 {
-                for dz in -1..=1 {
-                    let Some(list) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) else { continue };
+        let a = key(&n.xyz.map(|v| v - tol));
+        let b = key(&n.xyz.map(|v| v + tol));
+        'search: for cx in a[0]..=b[0] {
+            for cy in a[1]..=b[1] {
+                for cz in a[2]..=b[2] {
+                    let Some(list) = grid.get(&[cx, cy, cz]) else { continue };
                     for &j in list {
                         let m = &model.nodes[j];
                         if dist(&n.xyz, &m.xyz) <= tol {

@@ -108,19 +108,34 @@ fn shell(kind: ElementType) -> Option<(FaceShape, &'static [&'static [usize]])> 
     }
 }
 
-/// The surface `name` names (defined once), for `entity`'s messages.
-pub(super) fn surface<'a>(deck: &'a Deck, name: &Field, entity: &str) -> Result<&'a RawSurface, ModelError> {
-    let mut defs = deck.surfaces.iter().filter(|s| s.name == name.text);
-    let surf =
-        defs.next().ok_or_else(|| err(&name.loc, entity, format!("surface {} is not defined", name.text)))?;
-    if let Some(again) = defs.next() {
-        return Err(err(
-            &again.loc,
-            format!("surface {}", name.text),
-            format!("defined twice; first at {}", surf.loc),
-        ));
+/// The surfaces of a deck by name, looked up in constant time (a deck of thousands of ties
+/// names thousands of surfaces).
+pub(super) struct Surfaces<'a>(HashMap<&'a str, Vec<&'a RawSurface>>);
+
+impl<'a> Surfaces<'a> {
+    pub fn new(deck: &'a Deck) -> Self {
+        let mut map: HashMap<&str, Vec<&RawSurface>> = HashMap::with_capacity(deck.surfaces.len());
+        for s in &deck.surfaces {
+            map.entry(s.name.as_str()).or_default().push(s);
+        }
+        Surfaces(map)
     }
-    Ok(surf)
+
+    /// The surface `name` names (defined once), for `entity`'s messages.
+    pub fn get(&self, name: &Field, entity: &str) -> Result<&'a RawSurface, ModelError> {
+        let defs = self.0.get(name.text.as_str()).map_or(&[][..], Vec::as_slice);
+        let surf = defs
+            .first()
+            .ok_or_else(|| err(&name.loc, entity, format!("surface {} is not defined", name.text)))?;
+        if let Some(again) = defs.get(1) {
+            return Err(err(
+                &again.loc,
+                format!("surface {}", name.text),
+                format!("defined twice; first at {}", surf.loc),
+            ));
+        }
+        Ok(surf)
+    }
 }
 
 /// The faces of an element surface, each once, in the order written.

@@ -35,7 +35,7 @@ use std::collections::{HashMap, HashSet};
 
 use super::super::deck::Deck;
 use super::err;
-use super::surfaces::{Face, Shape, element_faces, surface, surface_nodes};
+use super::surfaces::{Face, Shape, Surfaces, element_faces, surface_nodes};
 use crate::model::{Diagnostic, Dof, ElementType, Equation, Model, ModelError, NodeIdx};
 
 /// How many untied nodes a warning names.
@@ -93,11 +93,12 @@ pub(super) fn ties(
             }
         }
     }
+    let surfaces = Surfaces::new(deck);
     for tie in &deck.ties {
         let entity = format!("*TIE {}", tie.name);
         let Some((slave_name, master_name)) = &tie.surfaces else { continue };
-        let slave = surface(deck, slave_name, &entity)?;
-        let master = surface(deck, master_name, &entity)?;
+        let slave = surfaces.get(slave_name, &entity)?;
+        let master = surfaces.get(master_name, &entity)?;
         if master.nodes.is_some() {
             return Err(err(
                 &master_name.loc,

@@ -152,7 +152,13 @@ pub(super) fn frames(deck: &Deck, model: &mut Model) -> Result<Frames, ModelErro
                 )
             })?)
         };
+        let described = format!(
+            "*TRANSFORM, NSET={key}, TYPE={} at {}",
+            if cylindrical_type { "C" } else { "R" },
+            kw.loc
+        );
         for n in nodes {
+            model.local_axes.insert(n, described.clone());
             let e = match fixed {
                 Some(e) => e,
                 None => cylindrical(a, b, model.nodes[n].xyz, size).ok_or_else(|| {
