@@ -25,6 +25,7 @@ mod import_nastran;
 mod inp_coupling;
 mod inp_equation;
 mod inp_errors;
+mod inp_manual_example;
 mod inp_parts;
 mod inp_reader;
 mod inp_solid;
