@@ -113,3 +113,78 @@ design_fatigue_factor = 3
     let dir = tmp.path().to_path_buf();
     (tmp, dir)
 }
+
+/// A sample project's run, solved once per test binary and shared by the tests that check it
+/// (`sample_projects` and `project_basis`'s round trips), with the pipeline's progress lines
+/// of that run (the eigen solve's among them).
+pub struct SampleRun {
+    pub result: deckspec::project::RunResult,
+    pub progress: Vec<String>,
+    /// The long-term scatter diagram the run used (file name, text), for a project that
+    /// reruns it on imported modes.
+    pub tables: Vec<(String, String)>,
+}
+
+/// Runs the project in `dir` without the disk cache, its modes solved (a fresh pipeline),
+/// recording the progress lines.
+fn solve_sample(dir: &Path, sweeps: bool) -> (deckspec::project::RunResult, Vec<String>) {
+    let mut p = deckspec::project::load(dir).expect("sample project loads");
+    if !sweeps {
+        p.sweeps.clear();
+        // the long-term sets are sweeps over a scatter diagram (minutes in the test profile)
+        p.long_terms.clear();
+    }
+    let mut pipeline = deckspec::project::Pipeline::new();
+    pipeline.disk_cache = false;
+    let lines = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+    let sink = lines.clone();
+    pipeline.progress = Some(Box::new(move |m| sink.lock().expect("progress lines").push(m.to_string())));
+    let r = pipeline.run(&p, None).expect("sample project runs");
+    let lines = lines.lock().expect("progress lines").clone();
+    (r, lines)
+}
+
+/// The b570 crane as committed, with its cases, both sweeps and its long-term set, the set's
+/// scatter diagram trimmed to its 2 × 2 most probable cells (Hs 1 and 3 m, Tp 7.72 and
+/// 10.29 s; four headings: 16 sea states instead of 144, seconds instead of minutes in the
+/// test profile: the stage is the same code on the same basis for every cell). Run once, in
+/// a temporary copy of the project; the cases do not depend on the sweeps or the set.
+pub fn b570() -> &'static SampleRun {
+    static RUN: std::sync::OnceLock<SampleRun> = std::sync::OnceLock::new();
+    RUN.get_or_init(|| {
+        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("projects/b570-crane");
+        let tmp = tempfile::tempdir().expect("temp dir");
+        for f in ["crane.inp", "project.toml"] {
+            std::fs::copy(src.join(f), tmp.path().join(f)).expect("copy");
+        }
+        let name = "scatter-north-atlantic.csv";
+        let scatter = std::fs::read_to_string(src.join(name)).expect("scatter");
+        let mut trimmed = String::new();
+        for line in scatter.lines() {
+            let cells: Vec<&str> = line.split(',').collect();
+            if line.starts_with('#') {
+                trimmed.push_str(line);
+            } else if cells[0] == "hs_m" || cells[0] == "1" || cells[0] == "3" {
+                trimmed.push_str(&[cells[0], cells[2], cells[3]].join(","));
+            } else {
+                continue;
+            }
+            trimmed.push('\n');
+        }
+        assert!(trimmed.contains("hs_m,7.72,10.29\n1,7753,14088\n3,3519,21973\n"), "{trimmed}");
+        std::fs::write(tmp.path().join(name), &trimmed).expect("write");
+        let (result, progress) = solve_sample(tmp.path(), true);
+        SampleRun { result, progress, tables: vec![(name.to_string(), trimmed)] }
+    })
+}
+
+/// The b577 crane as committed, without its sweeps and long-term set (`project_sweep` and the
+/// b570 round trip run that stage; it is the same code on another basis).
+pub fn b577() -> &'static SampleRun {
+    static RUN: std::sync::OnceLock<SampleRun> = std::sync::OnceLock::new();
+    RUN.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("projects/b577-crane");
+        let (result, progress) = solve_sample(&dir, false);
+        SampleRun { result, progress, tables: Vec::new() }
+    })
+}

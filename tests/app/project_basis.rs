@@ -183,14 +183,22 @@ fn take_noise_in(a: &mut serde_json::Value, b: &mut serde_json::Value, at: &str)
 /// Runs sample project `name` as it is, exports the run's modes (`--export-basis`'s library
 /// function, all nodes), runs the project again on that file and compares the two results.
 fn round_trip(name: &str, with_model: bool, sweeps: bool) {
-    round_trip_of(&sample(name), name, with_model, sweeps);
+    let native = run(&sample(name), sweeps);
+    round_trip_of(&sample(name), &native, &[], name, with_model, sweeps);
 }
 
 /// [`round_trip`] of the project in folder `src` (`name` for messages; its model is
-/// `crane.inp`, the tutorial's `mast.inp`).
-fn round_trip_of(src: &Path, name: &str, with_model: bool, sweeps: bool) {
+/// `crane.inp`, the tutorial's `mast.inp`) from its run `native` (modes solved), the
+/// imported project beside the tables of `src` and `tables` (file name, text).
+fn round_trip_of(
+    src: &Path,
+    native: &RunResult,
+    tables: &[(String, String)],
+    name: &str,
+    with_model: bool,
+    sweeps: bool,
+) {
     let src = src.to_path_buf();
-    let native = run(&src, sweeps);
     assert_eq!(native.model.modes_source, ModesSource::Solved);
     let tmp = tempfile::tempdir().expect("temp dir");
     // the tables the project names beside its model (the long-term scatter diagram)
@@ -199,6 +207,9 @@ fn round_trip_of(src: &Path, name: &str, with_model: bool, sweeps: bool) {
         if path.extension().is_some_and(|e| e == "csv") {
             std::fs::copy(&path, tmp.path().join(path.file_name().expect("name"))).expect("copy table");
         }
+    }
+    for (file, text) in tables {
+        std::fs::write(tmp.path().join(file), text).expect("write table");
     }
     let basis = tmp.path().join("basis.json");
     let model_file = src.join(if name == "tutorial-mast" { "mast.inp" } else { "crane.inp" });
@@ -237,7 +248,7 @@ fn round_trip_of(src: &Path, name: &str, with_model: bool, sweeps: bool) {
     // double), and ω = 2π·f loses an ulp or two.
     let mut out = (0.0, String::new());
     let mut n = 0;
-    let mut a = serde_json::to_value(&native).expect("json");
+    let mut a = serde_json::to_value(native).expect("json");
     let mut b = serde_json::to_value(&imported).expect("json");
     // Outputs that are zero by symmetry (the mast's base Fx in a beam sea: σ 1e-12 N against
     // kN) are rounding noise in both runs: those below 1e-9 of the largest value of the same
@@ -265,41 +276,24 @@ fn round_trip_reproduces_the_tutorial_mast() {
 
 /// The b577 crane's outputs name node sets (JIBTIP, DECKSUPPORTS …): the model named beside
 /// the file gives them. Its sweeps are left out here (`sample_projects` runs them; the sweep
-/// stage is the same code on the same basis).
+/// stage is the same code on the same basis). The solve is the one `sample_projects` checks
+/// ([`crate::common::b577`], run once per test binary).
 #[test]
 fn round_trip_reproduces_the_b577_crane() {
-    round_trip("b577-crane", true, false);
+    let native = &crate::common::b577().result;
+    round_trip_of(&sample("b577-crane"), native, &[], "b577-crane", true, false);
 }
 
 /// The b570 crane (shells and beams; outputs on node sets, reactions, the base force and a
 /// shell's stresses): every number of its cases, both sweeps and its long-term set with the
-/// fatigue of the pedestal weld. The long-term set runs on a copy of the project whose scatter
-/// diagram is trimmed to its 2 × 2 most probable cells (Hs 1 and 3 m, Tp 7.72 and 10.29 s;
-/// four headings: 16 sea states instead of 144, seconds instead of minutes in the test
-/// profile): the stage is the same code on the same basis for every cell.
+/// fatigue of the pedestal weld. The long-term set runs on the project's scatter diagram
+/// trimmed to its 2 × 2 most probable cells ([`crate::common::b570`], the solve
+/// `sample_projects` checks, run once per test binary): the stage is the same code on the
+/// same basis for every cell.
 #[test]
 fn round_trip_reproduces_the_b570_crane() {
-    let src = sample("b570-crane");
-    let tmp = tempfile::tempdir().expect("temp dir");
-    for f in ["crane.inp", "project.toml"] {
-        std::fs::copy(src.join(f), tmp.path().join(f)).expect("copy");
-    }
-    let scatter = std::fs::read_to_string(src.join("scatter-north-atlantic.csv")).expect("scatter");
-    let mut trimmed = String::new();
-    for line in scatter.lines() {
-        let cells: Vec<&str> = line.split(',').collect();
-        if line.starts_with('#') {
-            trimmed.push_str(line);
-        } else if cells[0] == "hs_m" || cells[0] == "1" || cells[0] == "3" {
-            trimmed.push_str(&[cells[0], cells[2], cells[3]].join(","));
-        } else {
-            continue;
-        }
-        trimmed.push('\n');
-    }
-    assert!(trimmed.contains("hs_m,7.72,10.29\n1,7753,14088\n3,3519,21973\n"), "{trimmed}");
-    std::fs::write(tmp.path().join("scatter-north-atlantic.csv"), trimmed).expect("write");
-    round_trip_of(tmp.path(), "b570-crane", true, true);
+    let b570 = crate::common::b570();
+    round_trip_of(&sample("b570-crane"), &b570.result, &b570.tables, "b570-crane", true, true);
 }
 
 // ---------------------------------------------------------------- bad input

@@ -291,7 +291,9 @@ fn bad_sweeps_are_errors_with_positions() {
 /// Every point of an Hs × Tp sweep against the same sea state run directly as a `[[case]]`
 /// (its own deck kernel, convergence check and output overlaps): the shared kernel, table and
 /// moment weights (one per heading) change the numbers by less than the tolerance of
-/// [`close`].
+/// [`close`]. The direct runs share one pipeline (the tutorial's modes solved once, each sea
+/// state's case stage run afresh since its key changes) and leave the sweep out (it does not
+/// enter a case's numbers).
 #[test]
 fn every_sweep_point_equals_its_direct_run() {
     let hs = [2.0, 5.0];
@@ -307,6 +309,8 @@ fn every_sweep_point_equals_its_direct_run() {
     assert_eq!(s.points, 6);
     assert_eq!(s.deck_kernels, 1, "one deck kernel per heading");
     assert_eq!(s.convergence_checks, 4, "the four corners");
+    let mut q = Pipeline::new();
+    q.disk_cache = false;
     for (i, h) in hs.iter().enumerate() {
         for (j, t) in tp.iter().enumerate() {
             let from = "sea = { spectrum = \"jonswap\", hs = 5.0, tp = 9.0 }";
@@ -314,9 +318,9 @@ fn every_sweep_point_equals_its_direct_run() {
             let text =
                 base.replacen(from, &format!("sea = {{ spectrum = \"jonswap\", hs = {h}, tp = {t} }}"), 1);
             std::fs::write(dir.join("project.toml"), text).expect("write");
-            let mut q = Pipeline::new();
-            q.disk_cache = false;
-            let d = q.run(&load(&dir).expect("loads"), Some("design sea, beam")).expect("direct run");
+            let mut direct = load(&dir).expect("loads");
+            direct.sweeps.clear();
+            let d = q.run(&direct, Some("design sea, beam")).expect("direct run");
             let c = &d.cases[0];
             let ov = s.overlap_percent[i][j].expect("overlap");
             assert!(close(ov, c.overlap_percent.value().expect("overlap")), "Hs {h} Tp {t}: overlap {ov}");

@@ -333,10 +333,14 @@ fn the_layout_reads_back_what_it_wrote_and_rejects_what_it_did_not() {
     );
 }
 
+/// On a 2 × 2 scatter diagram with two empty cells (two sea states for the scatter sweep,
+/// four for the set, instead of seven and fourteen): pruning counts and dates files, whatever
+/// their contents, so fewer sea states per file cover the same code.
 #[test]
 fn old_result_files_are_pruned_and_those_in_use_kept() {
     let (_tmp, dir) = project();
     let toml = dir.join("project.toml");
+    std::fs::write(dir.join("scatter.csv"), "# values = percent\nhs_m,5,7\n1,50,0\n3,0,50\n").expect("write");
     // Seven damping values: seven versions of each sweep and of the set.
     for (i, xi) in ["0.02", "0.021", "0.022", "0.023", "0.024", "0.025", "0.026"].windows(2).enumerate() {
         if i == 0 {

@@ -263,21 +263,19 @@ fn crane_long_term_sets_cover_the_north_atlantic() {
     assert_long_term("b577-crane");
 }
 
-/// Runs a sample project without its sweeps and without the disk cache. The cranes are solved
-/// by the sparse path, so the pipeline's progress holds the eigen solve's lines (issue #15,
-/// finding 20): the memory estimate before the factorisation, then the factorisation, the
-/// first Lanczos block and the Sturm check, in that order.
-fn run_without_sweeps(project: &str) -> RunResult {
-    let mut p = deckspec::project::load(&project_dir(project)).expect("sample project loads");
-    p.sweeps.clear();
-    p.long_terms.clear();
-    let mut pipeline = deckspec::project::Pipeline::new();
-    pipeline.disk_cache = false;
-    let lines = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
-    let sink = lines.clone();
-    pipeline.progress = Some(Box::new(move |m| sink.lock().expect("progress lines").push(m.to_string())));
-    let r = pipeline.run(&p, None).expect("sample project runs");
-    let lines = lines.lock().expect("progress lines").clone();
+/// A sample project's run without the disk cache ([`crate::common::b570`] with its sweeps and
+/// its trimmed long-term set, [`crate::common::b577`] without them; one solve per test binary,
+/// shared with `project_basis`'s round trips: the cases' numbers do not depend on the sweeps
+/// or the sets). The cranes are solved by the sparse path, so the pipeline's progress holds
+/// the eigen solve's lines (issue #15, finding 20): the memory estimate before the
+/// factorisation, then the factorisation, the first Lanczos block and the Sturm check, in that
+/// order.
+fn solved(project: &str) -> &'static RunResult {
+    let run = match project {
+        "b570-crane" => crate::common::b570(),
+        _ => crate::common::b577(),
+    };
+    let lines = &run.progress;
     let at = |start: &str| {
         lines
             .iter()
@@ -291,15 +289,15 @@ fn run_without_sweeps(project: &str) -> RunResult {
         at("Sturm check of missed modes"),
     ];
     assert!(order.windows(2).all(|w| w[0] < w[1]), "{project}: {lines:#?}");
-    r
+    &run.result
 }
 
 #[test]
 fn b570_links_move_rigidly_and_headline_numbers() {
-    let r = run_without_sweeps("b570-crane");
-    assert_links_move_rigidly(&Crane::b570(), &r, "b570-crane");
+    let r = solved("b570-crane");
+    assert_links_move_rigidly(&Crane::b570(), r, "b570-crane");
     assert_headline(
-        &r,
+        r,
         "b570-crane",
         [0.5595627491760955, 0.7248813456387407, 3.4583142647222016],
         &[
@@ -311,10 +309,10 @@ fn b570_links_move_rigidly_and_headline_numbers() {
 
 #[test]
 fn b577_links_move_rigidly_and_headline_numbers() {
-    let r = run_without_sweeps("b577-crane");
-    assert_links_move_rigidly(&Crane::b577(), &r, "b577-crane");
+    let r = solved("b577-crane");
+    assert_links_move_rigidly(&Crane::b577(), r, "b577-crane");
     assert_headline(
-        &r,
+        r,
         "b577-crane",
         [0.2149307972758543, 0.2234777753026821, 0.4886835394235848],
         &[
