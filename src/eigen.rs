@@ -416,6 +416,7 @@ pub fn solve_with_progress(
             });
             let (made, decided_early) = no_mode_missed(sys, symbolic, &lambda, sturm_floor, early)?;
             stats.sturm_ahead = decided_early;
+            stats.sturm_made = made;
             if !made {
                 notes.push("the Sturm check of missed modes could not be made (LDLᵀ pivot breakdown)".into());
             }

@@ -51,6 +51,10 @@ pub struct EigenStats {
     /// Whether the Sturm count made on a second thread during the Lanczos run decided the
     /// check ([`EigenOptions::sturm_overlap`]); `false` when it was made after the run.
     pub sturm_ahead: bool,
+    /// Whether the Sturm check of missed modes was made and passed (`false`: switched off,
+    /// a pivot breakdown, or the dense solver). Not in the JSON: the notes say it to the user.
+    #[serde(skip)]
+    pub sturm_made: bool,
 }
 
 /// Ritz residuals ‖Op u − θu‖ / (|θ|‖u‖) are computed explicitly, so they cannot fall below
