@@ -3,7 +3,6 @@
 //! source order.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
-use std::hash::{BuildHasherDefault, Hasher};
 
 use super::super::deck::{RawElement, RawNode, SetEntry, SetOp};
 use super::{COINCIDENT_REL_TOL, err};
@@ -28,30 +27,6 @@ pub(super) fn nodes(raw: &[RawNode], model: &mut Model) -> Result<HashMap<u64, u
     Ok(map)
 }
 
-/// A fast hasher for grid cells (the multiply-rotate of rustc's FxHash): the cells are not
-/// chosen by an adversary, and SipHash made the 27 look-ups per node a third of reading a
-/// 200 000-node deck.
-#[derive(Default)]
-struct CellHasher(u64);
-
-impl Hasher for CellHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut b = [0u8; 8];
-            b[..chunk.len()].copy_from_slice(chunk);
-            self.write_u64(u64::from_le_bytes(b));
-        }
-    }
-
-    fn write_u64(&mut self, x: u64) {
-        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-}
-
 /// Warns about distinct nodes closer than the tolerance, by hashing them into cells and
 /// comparing each node only with the earlier nodes of the cells its box x ± tol meets
 /// (linear time).
@@ -68,8 +43,10 @@ fn coincident_nodes(model: &mut Model) {
         }
     }
     let key = |x: &[f64; 3]| -> [i64; 3] { std::array::from_fn(|k| ((x[k] - lo[k]) / cell).floor() as i64) };
-    let mut grid: HashMap<[i64; 3], Vec<usize>, BuildHasherDefault<CellHasher>> =
-        HashMap::with_capacity_and_hasher(model.nodes.len(), BuildHasherDefault::default());
+    // foldhash's fixed-seed hasher: the cells are not chosen by an adversary, and SipHash made
+    // the look-ups a third of reading a 200 000-node deck.
+    let mut grid: HashMap<[i64; 3], Vec<usize>, foldhash::fast::FixedState> =
+        HashMap::with_capacity_and_hasher(model.nodes.len(), foldhash::fast::FixedState::default());
     let mut warnings = Vec::new();
     for (i, n) in model.nodes.iter().enumerate() {
         let c = key(&n.xyz);
