@@ -1,4 +1,4 @@
-//! Test helpers for the shell tests: a small dense assembly of element matrices and a dense
+//! Test helpers: for the shell tests a small dense assembly of element matrices and a dense
 //! generalized symmetric eigen solve (Cholesky of M, eigenvalues of L⁻¹ K L⁻ᵀ).
 
 use deckspec::element::ElementMatrices;
@@ -99,3 +99,11 @@ pub fn rigid_modes(xyz: &[[f64; 3]], c: [f64; 3]) -> Vec<nalgebra::DVector<f64>>
 /// Solid-element helpers (builder, dense assembly, distorted elements).
 #[path = "../support/solid.rs"]
 pub mod solid;
+
+/// The modal analysis of `m` with `modes` modes and otherwise default options (the
+/// constraint-reader tests' common step); a failure panics with the error's message.
+pub fn modal(m: &deckspec::model::Model, modes: usize) -> deckspec::modes::ModalAnalysis {
+    let mut opts = deckspec::modes::ModalOptions::default();
+    opts.eigen.modes = modes;
+    deckspec::modes::analyse(m, &opts).unwrap_or_else(|e| panic!("{e}"))
+}

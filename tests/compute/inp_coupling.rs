@@ -3,6 +3,7 @@
 //! `*RIGID BODY` model and to hand-written `*EQUATION`s, a distributing coupling equal to
 //! Nastran's RBE3 on the same model, a mass on a SPRINGA against √(k/m), and the refusals.
 
+use crate::common::modal;
 use deckspec::input::{parse_bdf_str, parse_inp_str};
 use deckspec::model::Model;
 use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
@@ -10,12 +11,6 @@ use std::fmt::Write as _;
 
 fn model(text: &str) -> Model {
     parse_inp_str(text, "c.inp").unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn modal(m: &Model, modes: usize) -> ModalAnalysis {
-    let mut opts = ModalOptions::default();
-    opts.eigen.modes = modes;
-    analyse(m, &opts).expect("modal analysis")
 }
 
 fn err(text: &str) -> String {

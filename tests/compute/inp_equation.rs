@@ -2,6 +2,7 @@
 //! eliminated exactly (the first term dependent): equal to the merged-node model, the lever
 //! closed form, node sets as terms (Abaqus semantics), and every refusal with its message.
 
+use crate::common::modal;
 use deckspec::input::parse_inp_str;
 use deckspec::model::Model;
 use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
@@ -9,12 +10,6 @@ use std::fmt::Write as _;
 
 fn model(text: &str) -> Model {
     parse_inp_str(text, "eq.inp").expect("deck parses")
-}
-
-fn modal(m: &Model, modes: usize) -> ModalAnalysis {
-    let mut opts = ModalOptions::default();
-    opts.eigen.modes = modes;
-    analyse(m, &opts).expect("modal analysis")
 }
 
 fn err(text: &str) -> String {

@@ -5,19 +5,14 @@
 //! written the way Abaqus/CAE writes it; the names shown for copied nodes and sets; and the
 //! exact message of every refusal.
 
+use crate::common::modal;
 use deckspec::input::parse_inp_str;
 use deckspec::model::{Dof, Model};
-use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
+use deckspec::modes::ModalAnalysis;
 use std::fmt::Write as _;
 
 fn model(text: &str) -> Model {
     parse_inp_str(text, "p.inp").unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn modal(m: &Model, modes: usize) -> ModalAnalysis {
-    let mut opts = ModalOptions::default();
-    opts.eigen.modes = modes;
-    analyse(m, &opts).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn err(text: &str) -> String {

@@ -7,9 +7,9 @@
 //! non-nested one, which node-to-surface ties do not pass exactly), a tied cantilever
 //! against conforming meshes, and the warnings and refusals with their exact messages.
 
+use crate::common::modal;
 use deckspec::input::parse_inp_str;
 use deckspec::model::Model;
-use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
 use std::fmt::Write as _;
 
 /// A box of C3D8 cells over [x0, x1] × [0, b] × [0, h]: node ids from `n0`, element ids from
@@ -122,12 +122,6 @@ const FREQ: &str = "*STEP\n*FREQUENCY\n10\n*END STEP\n";
 
 fn model(text: &str) -> Model {
     parse_inp_str(text, "tie.inp").unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn modal(m: &Model, modes: usize) -> ModalAnalysis {
-    let mut opts = ModalOptions::default();
-    opts.eigen.modes = modes;
-    analyse(m, &opts).expect("modal analysis")
 }
 
 /// The warnings of the ties (the interface nodes of the two meshes also coincide, which is

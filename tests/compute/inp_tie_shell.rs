@@ -6,9 +6,9 @@
 //! mesh, the six rigid-body modes of a free tied assembly (an edge tie and a T-joint on a
 //! side), and the refusals with their exact messages.
 
+use crate::common::modal;
 use deckspec::input::parse_inp_str;
 use deckspec::model::{Dof, Model};
-use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
 use std::fmt::Write as _;
 
 /// A flat plate of 8-node shells over [x0, x1] × [0, B] in the plane z = `z` (or, `vertical`,
@@ -117,12 +117,6 @@ const TIE: &str = "*TIE, NAME=T1\nSB, MA\n";
 
 fn model(text: &str) -> Model {
     parse_inp_str(text, "tie.inp").unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn modal(m: &Model, modes: usize) -> ModalAnalysis {
-    let mut opts = ModalOptions::default();
-    opts.eigen.modes = modes;
-    analyse(m, &opts).expect("modal analysis")
 }
 
 fn err(text: &str) -> String {

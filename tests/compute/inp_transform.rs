@@ -3,19 +3,14 @@
 //! `*EQUATION`s written in global axes; a ring supported in cylindrical axes against the
 //! ring's closed forms; every refusal with its exact message.
 
+use crate::common::modal;
 use deckspec::input::parse_inp_str;
 use deckspec::model::Model;
-use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
+use deckspec::modes::{ModalOptions, analyse};
 use std::fmt::Write as _;
 
 fn model(text: &str) -> Model {
     parse_inp_str(text, "tr.inp").unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn modal(m: &Model, modes: usize) -> ModalAnalysis {
-    let mut opts = ModalOptions::default();
-    opts.eigen.modes = modes;
-    analyse(m, &opts).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn err(text: &str) -> String {

@@ -3,20 +3,15 @@
 //! cantilever carrying an offset mass on a rigid arm, equality with the merged-node model,
 //! recovery of dependent DOFs, and every error with its exact message.
 
+use crate::common::modal;
 use deckspec::input::parse_inp_str;
 use deckspec::model::{Dof, Model};
-use deckspec::modes::{ModalAnalysis, ModalOptions, analyse};
+use deckspec::modes::{ModalOptions, analyse};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt::Write as _;
 
 fn model(text: &str) -> Model {
     parse_inp_str(text, "links.inp").expect("deck parses")
-}
-
-fn modal(m: &Model, modes: usize) -> ModalAnalysis {
-    let mut opts = ModalOptions::default();
-    opts.eigen.modes = modes;
-    analyse(m, &opts).expect("modal analysis")
 }
 
 fn err(text: &str) -> String {
