@@ -536,5 +536,19 @@ pub fn negative_pivots(sys: &SystemMatrices, symbolic: &Symbolic) -> Result<Opti
     sturm::count_below(sys, symbolic, 0.0)
 }
 
+/// The assembled K and M of a steel C3D10 column of `size` (m) in `cells` (the generator's
+/// clamped `solid_block`): the sparse test case of the eigen unit tests.
+#[cfg(test)]
+pub(crate) fn c3d10_column(size: [f64; 3], cells: [usize; 3]) -> crate::assembly::SystemMatrices {
+    use crate::generate::solid_block::{SolidBlock, Step};
+    let block = SolidBlock::steel(crate::model::ElementType::C3D10, size, cells);
+    let (_, model) = block.build("column.inp", Step::Frequency(1)).expect("block");
+    let elems: Vec<_> = (0..model.elements.len())
+        .map(|e| crate::element::element_matrices(&model, e).expect("element"))
+        .collect();
+    let (topo, _) = crate::assembly::Topology::new(&model, &elems).expect("topology");
+    topo.assemble_values(&elems).expect("assembly")
+}
+
 #[cfg(test)]
 mod tests;

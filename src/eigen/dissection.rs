@@ -282,14 +282,7 @@ mod tests {
         // A C3D10 column, 16 × 6 × 6 cells (16,224 DOFs, its full assembled pattern): the
         // case the ordering is for. Measured: nested dissection 8,203,297 factor entries, AMD
         // 9,861,255 (−17 %), natural 41,038,785.
-        use crate::generate::solid_block::{SolidBlock, Step};
-        let block = SolidBlock::steel(crate::model::ElementType::C3D10, [1.6, 0.6, 0.6], [16, 6, 6]);
-        let (_, model) = block.build("column.inp", Step::Frequency(1)).expect("block");
-        let elems: Vec<_> = (0..model.elements.len())
-            .map(|e| crate::element::element_matrices(&model, e).expect("element"))
-            .collect();
-        let (topo, _) = crate::assembly::Topology::new(&model, &elems).expect("topology");
-        let sys = topo.assemble_values(&elems).expect("assembly");
+        let sys = crate::eigen::c3d10_column([1.6, 0.6, 0.6], [16, 6, 6]);
         let n = sys.n();
         // and the analysis the eigensolver uses keeps it (on the compressed pattern)
         let symbolic = crate::eigen::Symbolic::new(&sys).expect("symbolic");

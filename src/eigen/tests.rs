@@ -35,14 +35,7 @@ fn blocks_of_twelve_give_the_frequencies_of_blocks_of_four() {
     // Ritz residuals to 1e-10 and the eigenvalue error is second order in them (≈ 1e-20,
     // plus the rounding of the solves, ≈ 1e-13 here), so 1e-11 leaves room only for
     // rounding; measured 1.1e-14, with 17 block solves of 4 against 12 of 12.
-    use crate::generate::solid_block::{SolidBlock, Step};
-    let block = SolidBlock::steel(crate::model::ElementType::C3D10, [0.6, 0.2, 0.2], [6, 2, 2]);
-    let (_, model) = block.build("column.inp", Step::Frequency(1)).expect("block");
-    let elems: Vec<_> = (0..model.elements.len())
-        .map(|e| crate::element::element_matrices(&model, e).expect("element"))
-        .collect();
-    let (topo, _) = crate::assembly::Topology::new(&model, &elems).expect("topology");
-    let sys = topo.assemble_values(&elems).expect("assembly");
+    let sys = crate::eigen::c3d10_column([0.6, 0.2, 0.2], [6, 2, 2]);
     assert_eq!(sys.n(), 900);
     let solve_with_block =
         |block| solve(&sys, &EigenOptions { modes: 12, block, ..EigenOptions::default() }).expect("modes");

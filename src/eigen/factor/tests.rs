@@ -35,14 +35,7 @@ fn the_natural_count_is_the_factors_nonzeros_and_stops_at_its_limit() {
     // A small C3D10 column (4 × 2 × 2 cells, 588 DOFs) in its own DOF order and on the
     // chain: the row-subtree count equals the sum of faer's elimination-tree column
     // counts exactly, and a limit one below it stops the count.
-    use crate::generate::solid_block::{SolidBlock, Step};
-    let block = SolidBlock::steel(crate::model::ElementType::C3D10, [0.4, 0.2, 0.2], [4, 2, 2]);
-    let (_, model) = block.build("column.inp", Step::Frequency(1)).expect("block");
-    let elems: Vec<_> = (0..model.elements.len())
-        .map(|e| crate::element::element_matrices(&model, e).expect("element"))
-        .collect();
-    let (topo, _) = crate::assembly::Topology::new(&model, &elems).expect("topology");
-    for sys in [topo.assemble_values(&elems).expect("assembly"), chain(30)] {
+    for sys in [crate::eigen::c3d10_column([0.4, 0.2, 0.2], [4, 2, 2]), chain(30)] {
         let symbolic = Symbolic::new(&sys).unwrap();
         let a = symbolic.pattern.as_ref();
         let n = a.nrows();
