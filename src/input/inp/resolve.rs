@@ -161,18 +161,7 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
 
     // Initial axial stresses.
     for st in &deck.stresses {
-        let elems: Vec<usize> = match &st.target {
-            Target::Id(id, loc) => vec![
-                *elem_map
-                    .get(id)
-                    .ok_or_else(|| err(loc, "*INITIAL CONDITIONS", format!("element {id} is not defined")))?,
-            ],
-            Target::Set(name, loc) => model
-                .elsets
-                .get(name)
-                .ok_or_else(|| err(loc, "*INITIAL CONDITIONS", format!("element set {name} is not defined")))?
-                .clone(),
-        };
+        let elems = target_elements(&model, &elem_map, &st.target, "*INITIAL CONDITIONS")?;
         for e in elems {
             let el = &mut model.elements[e];
             if !matches!(el.kind, ElementType::T3D2 | ElementType::B31 | ElementType::B33) {
@@ -248,6 +237,25 @@ pub(crate) fn resolve(mut deck: Deck, root: &str) -> Result<Model, ModelError> {
     model.modes_requested = deck.modes_requested.map(|(n, _)| n);
     model.frequency_band = deck.frequency_band;
     Ok(model)
+}
+
+/// An element id or a set of elements, for the keywords that name elements (`entity`).
+fn target_elements(
+    model: &Model,
+    elem_map: &HashMap<u64, usize>,
+    t: &Target,
+    entity: &str,
+) -> Result<Vec<usize>, ModelError> {
+    match t {
+        Target::Id(id, loc) => Ok(vec![
+            *elem_map.get(id).ok_or_else(|| err(loc, entity, format!("element {id} is not defined")))?,
+        ]),
+        Target::Set(name, loc) => model
+            .elsets
+            .get(name)
+            .cloned()
+            .ok_or_else(|| err(loc, entity, format!("element set {name} is not defined"))),
+    }
 }
 
 /// A node id or a set of nodes, for the links.

@@ -6,7 +6,7 @@
 use std::collections::HashMap;
 
 use super::super::deck::{RawPreload, Target};
-use super::err;
+use super::{err, target_elements};
 use crate::element::solid::faces;
 use crate::model::{
     ElementType, GravityLoad, LoadCase, LoadFace, Model, ModelError, NodalLoad, PrescribedDisplacement,
@@ -95,34 +95,12 @@ pub(super) fn load_case(
     for g in &p.gravity {
         let elements = match &g.target {
             None => None,
-            Some(Target::Id(id, loc)) => Some(vec![
-                *elem_map
-                    .get(id)
-                    .ok_or_else(|| err(loc, "*DLOAD", format!("element {id} is not defined")))?,
-            ]),
-            Some(Target::Set(name, loc)) => Some(
-                model
-                    .elsets
-                    .get(name)
-                    .ok_or_else(|| err(loc, "*DLOAD", format!("element set {name} is not defined")))?
-                    .clone(),
-            ),
+            Some(t) => Some(target_elements(model, elem_map, t, "*DLOAD")?),
         };
         case.gravity.push(GravityLoad { acceleration: g.acceleration, elements, loc: Some(g.loc.clone()) });
     }
     for r in &p.pressure {
-        let elements = match &r.target {
-            Target::Id(id, loc) => vec![
-                *elem_map
-                    .get(id)
-                    .ok_or_else(|| err(loc, "*DLOAD", format!("element {id} is not defined")))?,
-            ],
-            Target::Set(name, loc) => model
-                .elsets
-                .get(name)
-                .ok_or_else(|| err(loc, "*DLOAD", format!("element set {name} is not defined")))?
-                .clone(),
-        };
+        let elements = target_elements(model, elem_map, &r.target, "*DLOAD")?;
         for e in elements {
             let face = pressure_face(model, e, r.face, &r.label).map_err(|msg| err(&r.loc, "*DLOAD", msg))?;
             case.pressure.push(PressureLoad {

@@ -14,7 +14,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use super::super::deck::{Deck, RawSurface, Target};
+use super::super::deck::{Deck, RawSurface};
 use super::super::lexer::{Field, squash};
 use super::{err, target_nodes};
 use crate::element::solid::faces::{FaceShape, FaceShapeValues, face, faces};
@@ -148,20 +148,7 @@ pub(super) fn element_faces(
     let mut seen = HashSet::new();
     let mut out = Vec::new();
     for f in &surf.faces {
-        let elements: Vec<ElemIdx> = match &f.target {
-            Target::Id(id, loc) => {
-                vec![
-                    *elem_map
-                        .get(id)
-                        .ok_or_else(|| err(loc, entity, format!("element {id} is not defined")))?,
-                ]
-            }
-            Target::Set(name, loc) => model
-                .elsets
-                .get(name)
-                .cloned()
-                .ok_or_else(|| err(loc, entity, format!("element set {name} is not defined")))?,
-        };
+        let elements: Vec<ElemIdx> = super::target_elements(model, elem_map, &f.target, entity)?;
         let label = match (f.face, squash(&f.label).as_str()) {
             (Some(n), _) => Label::Solid(n),
             (None, "SPOS" | "SNEG") => Label::Side,
